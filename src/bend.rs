@@ -1,0 +1,516 @@
+//! The limb-bend math of Noble & Tang (2006) on a planar rig: one bone on one frame, the
+//! paper's smoothing rule, the hyperextension test and the arc that carries a bone's art.
+//!
+//! This module depends on [`glam`] alone, so a game engine can take it without the rest of
+//! the crate. Every rule follows `docs/bend-math.md` step by step; the numbered comments
+//! below name its steps. Angles are radians; see the crate docs for the sign conventions.
+
+use glam::Vec2;
+use std::f32::consts::{FRAC_PI_4, PI, TAU};
+
+/// Below `STILL_EPSILON * L` of motion in one frame a bone counts as still (spec step 2).
+pub const STILL_EPSILON: f32 = 1e-9;
+
+/// Below this |x| the series of `sin(x)/x` is used instead of the division.
+const SINC_SERIES_BELOW: f32 = 1e-2;
+
+/// What a bend is, by the sign of its `raw` value (spec step 9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BendKind {
+    /// The bone's middle bulges toward its front (`raw > 0`).
+    Convex,
+    /// The bone's middle bulges toward its back (`raw < 0`).
+    Concave,
+    /// The motion is exactly along or across the bone (`raw == 0`).
+    None,
+    /// The end joint did not move: no motion, no bend.
+    Still,
+}
+
+impl BendKind {
+    /// The lower-case name used in tables and files: `convex`, `concave`, `none`, `still`.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            BendKind::Convex => "convex",
+            BendKind::Concave => "concave",
+            BendKind::None => "none",
+            BendKind::Still => "still",
+        }
+    }
+}
+
+/// The magnitude curve of equation 4, `raw` as a function of `gamma` before the sign rule.
+///
+/// Every curve is zero along the bone (`gamma = 0, pi`) and across it (`pi/2, 3pi/2`), peaks
+/// at 1 halfway between, and is symmetric about each peak; the sign rule (step 6) is the same
+/// for all of them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Curve {
+    /// The paper's `(1 - cos 4x) / 2`.
+    #[default]
+    Paper,
+    /// `|sin 2x|`: the paper's zeros and peaks with broader lobes, so a diagonal-ish motion
+    /// bends more and only motion close to along or across the bone stays straight.
+    Sin2,
+    /// A smoothstep in the distance to the nearest zero: flatter near the zeros and the peak.
+    Smoothstep,
+}
+
+impl Curve {
+    /// The curve's value at `gamma`, in `[0, 1]`.
+    #[must_use]
+    pub fn magnitude(self, gamma: f32) -> f32 {
+        match self {
+            Curve::Paper => (1.0 - (4.0 * gamma).cos()) / 2.0,
+            Curve::Sin2 => (2.0 * gamma).sin().abs(),
+            Curve::Smoothstep => {
+                // Distance to the nearest multiple of pi/2, as a fraction of pi/4 (0..1).
+                let q = gamma.rem_euclid(std::f32::consts::FRAC_PI_2);
+                let x = (q.min(std::f32::consts::FRAC_PI_2 - q) / FRAC_PI_4).clamp(0.0, 1.0);
+                x * x * (3.0 - 2.0 * x)
+            }
+        }
+    }
+}
+
+/// The per-bone settings of the solve. Angles in radians.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BendParams {
+    /// The largest bend, as the arc's central angle (radians).
+    pub b_max: f32,
+    /// The end-joint speed (rig units per second) at and above which the full `b_max` applies.
+    pub v_max: f32,
+    /// The child-joint threshold: below this angle `phi` the child skews the curve (radians).
+    pub alpha: f32,
+    /// `+1.0` favours concave bends when the joint is straighter than `alpha`, `-1.0` convex.
+    pub child_bias: f32,
+    /// `+1.0` or `-1.0`: which side of the bone is its front (the normal is `front * perp(a)`).
+    pub front: f32,
+    /// Frames per second of the sampled motion, to turn a frame's motion into a speed.
+    pub fps: f32,
+    /// The magnitude curve (default: the paper's).
+    pub curve: Curve,
+}
+
+/// One bendable bone on one frame: its joints now and its end joint on the other sampled frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoneMotion {
+    /// The hinge joint at the bone's start.
+    pub j1: Vec2,
+    /// The joint at the bone's end.
+    pub j2: Vec2,
+    /// `j2` on the next sampled frame (the previous one in causal mode, see [`BoneMotion::delta`]).
+    pub j2_next: Vec2,
+    /// The end of the bone's child, if it has one.
+    pub j3: Option<Vec2>,
+}
+
+/// Everything the solve found for one bone on one frame (spec steps 1-9).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BendSolution {
+    /// End-joint speed in rig units per second.
+    pub speed: f32,
+    /// Direction of motion measured from the bone toward its front, in `[0, 2pi)`.
+    pub theta: f32,
+    /// The angle the limb turns at `j2`, when the bone has a child.
+    pub phi: Option<f32>,
+    /// The child's skew of the curve.
+    pub skew: f32,
+    /// `theta` skewed by the child (equation 5).
+    pub gamma: f32,
+    /// The signed curve value in `[-1, 1]` (equation 4 with its sign).
+    pub raw: f32,
+    /// `min(speed / v_max, 1)` (equation 6).
+    pub factor: f32,
+    /// The signed central angle of the arc, positive toward the front (radians).
+    pub bend: f32,
+    /// Convex, concave, none or still.
+    pub kind: BendKind,
+}
+
+impl BendSolution {
+    /// The solution of a bone that did not move.
+    pub const STILL: BendSolution = BendSolution {
+        speed: 0.0,
+        theta: 0.0,
+        phi: None,
+        skew: 0.0,
+        gamma: 0.0,
+        raw: 0.0,
+        factor: 0.0,
+        bend: 0.0,
+        kind: BendKind::Still,
+    };
+}
+
+/// `perp(x, y) = (-y, x)`, the quarter turn of the spec.
+#[inline]
+#[must_use]
+pub fn perp(v: Vec2) -> Vec2 {
+    Vec2::new(-v.y, v.x)
+}
+
+/// The child angle `phi` and the skew it gives (spec step 4).
+#[must_use]
+pub fn child_skew(a: Vec2, j2: Vec2, j3: Vec2, alpha: f32, child_bias: f32) -> (f32, f32) {
+    let e = (j3 - j2).normalize_or_zero();
+    let phi = a.dot(e).clamp(-1.0, 1.0).acos();
+    (phi, (alpha - phi).max(0.0) * child_bias)
+}
+
+/// `gamma` and the signed `raw` value for a motion direction `theta` and a skew (steps 5-7).
+#[must_use]
+pub fn interpolate(theta: f32, skew: f32, curve: Curve) -> (f32, f32) {
+    let t = theta.rem_euclid(PI);
+    let gamma = if FRAC_PI_4 < t && t < 3.0 * FRAC_PI_4 {
+        theta + skew
+    } else {
+        theta - skew
+    };
+    let s = (2.0 * gamma).sin();
+    let sign = if s > 0.0 {
+        1.0
+    } else if s < 0.0 {
+        -1.0
+    } else {
+        0.0
+    };
+    (gamma, sign * curve.magnitude(gamma))
+}
+
+/// Solves one bone on one frame: the spec's steps 1 to 9.
+///
+/// `motion.j1 != motion.j2` is required (a zero-length bone is rejected when a rig loads);
+/// for a degenerate bone the result is [`BendSolution::STILL`], never a NaN.
+#[must_use]
+pub fn solve(motion: &BoneMotion, params: &BendParams) -> BendSolution {
+    // 1. The bone's axis and front normal.
+    let chord = motion.j2 - motion.j1;
+    let length = chord.length();
+    if length.is_nan() || length <= 0.0 {
+        return BendSolution::STILL;
+    }
+    let a = chord / length;
+    let n = params.front * perp(a);
+    // 2. Motion of the end joint, and speed in rig units per second.
+    let delta = motion.j2_next - motion.j2;
+    let moved = delta.length();
+    if moved <= STILL_EPSILON * length || moved.is_nan() {
+        return BendSolution::STILL;
+    }
+    let speed = moved * params.fps;
+    // 3. Direction of motion, measured from the bone toward its front.
+    let b = delta / moved;
+    let theta = b.dot(n).atan2(b.dot(a)).rem_euclid(TAU);
+    // rem_euclid can round up to exactly TAU for tiny negative angles.
+    let theta = if theta >= TAU { 0.0 } else { theta };
+    // 4. Child influence.
+    let (phi, skew) = match motion.j3 {
+        Some(j3) => {
+            let (phi, skew) = child_skew(a, motion.j2, j3, params.alpha, params.child_bias);
+            (Some(phi), skew)
+        }
+        None => (None, 0.0),
+    };
+    // 5-7. Skewed direction, sign and magnitude.
+    let (gamma, raw) = interpolate(theta, skew, params.curve);
+    // 8. Speed factor.
+    let factor = if params.v_max > 0.0 {
+        (speed / params.v_max).min(1.0)
+    } else {
+        1.0
+    };
+    // 9. The bend as the arc's central angle.
+    let bend = params.b_max * factor * raw;
+    let kind = if raw > 0.0 {
+        BendKind::Convex
+    } else if raw < 0.0 {
+        BendKind::Concave
+    } else {
+        BendKind::None
+    };
+    BendSolution {
+        speed,
+        theta,
+        phi,
+        skew,
+        gamma,
+        raw,
+        factor,
+        bend,
+        kind,
+    }
+}
+
+/// The paper's smoothing rule (section 5.6) over one bone's bends, written into `out`.
+///
+/// Where `bends[t]` and `bends[t + 1]` have opposite signs, frame `t` takes their sum (of the
+/// unsmoothed values); elsewhere it keeps its value. A looping clip pairs its last frame with
+/// its first; a clip that does not loop leaves its last frame as it is. A zero has no sign.
+///
+/// # Panics
+/// If `out` and `bends` differ in length.
+pub fn smooth_paper_into(bends: &[f32], looping: bool, out: &mut [f32]) {
+    assert_eq!(bends.len(), out.len(), "smooth_paper_into: lengths differ");
+    let n = bends.len();
+    for t in 0..n {
+        let next = if t + 1 < n {
+            Some(bends[t + 1])
+        } else if looping {
+            Some(bends[0])
+        } else {
+            None
+        };
+        out[t] = match next {
+            Some(next) if bends[t] * next < 0.0 => bends[t] + next,
+            _ => bends[t],
+        };
+    }
+}
+
+/// The paper's smoothing rule, returning a new vector; see [`smooth_paper_into`].
+#[must_use]
+pub fn smooth_paper(bends: &[f32], looping: bool) -> Vec<f32> {
+    let mut out = vec![0.0; bends.len()];
+    smooth_paper_into(bends, looping, &mut out);
+    out
+}
+
+/// The interior angle at hinge `j1` between `j0` and `j2`: `pi` when the limb is straight.
+///
+/// Zero when either bone has no length.
+#[must_use]
+pub fn interior_angle(j0: Vec2, j1: Vec2, j2: Vec2) -> f32 {
+    let p = (j0 - j1).normalize_or_zero();
+    let q = (j2 - j1).normalize_or_zero();
+    if p == Vec2::ZERO || q == Vec2::ZERO {
+        return 0.0;
+    }
+    p.dot(q).clamp(-1.0, 1.0).acos()
+}
+
+/// Whether a hinge with this interior angle is at or past its `limit`, within `tolerance`.
+#[must_use]
+pub fn is_hyperextended(interior: f32, limit: f32, tolerance: f32) -> bool {
+    interior >= limit - tolerance
+}
+
+/// `sin(x) / x`, exact at and near zero.
+#[inline]
+#[must_use]
+pub fn sinc(x: f32) -> f32 {
+    if x.abs() < SINC_SERIES_BELOW {
+        let x2 = x * x;
+        1.0 - x2 / 6.0 * (1.0 - x2 / 20.0)
+    } else {
+        x.sin() / x
+    }
+}
+
+/// A bone's art carried on the circular arc through its two joints (spec, "The arc").
+///
+/// Points are given in bone-local `(u, v)`: `u` along the chord from `j1`, `v` across it
+/// toward the bone's front. The chord is preserved, so art stays attached at the joints.
+/// Continuous as `bend -> 0`, where it is the straight bone.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoneArc {
+    mid: Vec2,
+    axis: Vec2,
+    normal: Vec2,
+    length: f32,
+    bend: f32,
+}
+
+/// A point on an arc with the arc's direction there: what a deformer needs to offset a stroke.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArcFrame {
+    /// The mapped point.
+    pub point: Vec2,
+    /// The unit tangent of the arc at the point, in the direction of growing `u`.
+    pub tangent: Vec2,
+    /// The unit direction of growing `v` at the point (toward the front).
+    pub normal: Vec2,
+}
+
+impl BoneArc {
+    /// The arc of central angle `bend` (radians, positive toward `front`) through `j1` and `j2`.
+    ///
+    /// A zero-length bone maps everything to `j1`.
+    #[must_use]
+    pub fn new(j1: Vec2, j2: Vec2, front: f32, bend: f32) -> BoneArc {
+        let chord = j2 - j1;
+        let length = chord.length();
+        let axis = if length > 0.0 { chord / length } else { Vec2::X };
+        BoneArc {
+            mid: (j1 + j2) * 0.5,
+            axis,
+            normal: front * perp(axis),
+            length,
+            bend,
+        }
+    }
+
+    /// The chord length `L`.
+    #[must_use]
+    pub fn length(&self) -> f32 {
+        self.length
+    }
+
+    /// The central angle.
+    #[must_use]
+    pub fn bend(&self) -> f32 {
+        self.bend
+    }
+
+    /// The unit chord direction `a`.
+    #[must_use]
+    pub fn axis(&self) -> Vec2 {
+        self.axis
+    }
+
+    /// The unit front normal `n`.
+    #[must_use]
+    pub fn normal(&self) -> Vec2 {
+        self.normal
+    }
+
+    /// The arc's height at its middle, `(L/2) tan(k/4)`.
+    #[must_use]
+    pub fn sagitta(&self) -> f32 {
+        self.length * 0.5 * (self.bend * 0.25).tan()
+    }
+
+    /// Maps bone-local `(u, v)` onto the arc.
+    #[must_use]
+    pub fn point(&self, u: f32, v: f32) -> Vec2 {
+        self.frame(u, v).point
+    }
+
+    /// Maps bone-local `(u, v)` onto the arc, with the arc's tangent and normal there.
+    #[must_use]
+    pub fn frame(&self, u: f32, v: f32) -> ArcFrame {
+        if self.length <= 0.0 {
+            return ArcFrame {
+                point: self.mid,
+                tangent: self.axis,
+                normal: self.normal,
+            };
+        }
+        let k = self.bend;
+        let l = self.length;
+        let s = u / l;
+        let psi = (s - 0.5) * k;
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        let half = 0.5 * k;
+        let sinc_half = sinc(half);
+        // R sin(psi) and R (cos(psi) - cos(k/2)), with R = L / (2 sin(k/2)), written through
+        // sinc so that nothing divides by a small sine (see docs/bend-math.md).
+        let r_sin_psi = l * (s - 0.5) * sinc(psi) / sinc_half;
+        let r_cos_gap = l * s * (1.0 - s) * half * sinc(s * half) * sinc((1.0 - s) * half) / sinc_half;
+        let x_a = r_sin_psi + v * sin_psi;
+        let x_n = r_cos_gap + v * cos_psi;
+        ArcFrame {
+            point: self.mid + x_a * self.axis + x_n * self.normal,
+            tangent: cos_psi * self.axis - sin_psi * self.normal,
+            normal: sin_psi * self.axis + cos_psi * self.normal,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params() -> BendParams {
+        BendParams {
+            b_max: 1.0,
+            v_max: 240.0,
+            alpha: 1.0,
+            child_bias: 1.0,
+            front: 1.0,
+            fps: 24.0,
+            curve: Curve::Paper,
+        }
+    }
+
+    #[test]
+    fn arc_is_the_textbook_circle_for_a_large_bend() {
+        let j1 = Vec2::new(0.0, 0.0);
+        let j2 = Vec2::new(0.0, -100.0);
+        let k = 1.2_f32;
+        let arc = BoneArc::new(j1, j2, 1.0, k);
+        // The direct formula of the spec.
+        let l = 100.0_f32;
+        let r = l / (2.0 * (k / 2.0).sin());
+        for &(u, v) in &[(0.0, 0.0), (30.0, 5.0), (50.0, -7.0), (100.0, 0.0), (130.0, 2.0)] {
+            let s = u / l;
+            let psi = (s - 0.5) * k;
+            let xa = (r + v) * psi.sin();
+            let xn = (r + v) * psi.cos() - r * (k / 2.0).cos();
+            let want = arc.mid + xa * arc.axis + xn * arc.normal;
+            let got = arc.point(u, v);
+            assert!((got - want).length() < 1e-3, "u={u} v={v}: {got} vs {want}");
+        }
+        let mid = arc.point(50.0, 0.0);
+        assert!((mid.distance(Vec2::new(0.0, -50.0)) - arc.sagitta()).abs() < 1e-3);
+    }
+
+    #[test]
+    fn arc_keeps_the_joints() {
+        let arc = BoneArc::new(Vec2::new(3.0, 4.0), Vec2::new(-20.0, 40.0), -1.0, 2.5);
+        assert!(arc.point(0.0, 0.0).distance(Vec2::new(3.0, 4.0)) < 1e-4);
+        assert!(arc.point(arc.length(), 0.0).distance(Vec2::new(-20.0, 40.0)) < 1e-4);
+    }
+
+    #[test]
+    fn tangent_is_the_derivative_of_the_point() {
+        let arc = BoneArc::new(Vec2::ZERO, Vec2::new(80.0, 0.0), 1.0, 0.9);
+        let h = 1e-2;
+        for &u in &[0.0, 20.0, 40.0, 79.0] {
+            let d = (arc.point(u + h, 0.0) - arc.point(u - h, 0.0)) / (2.0 * h);
+            let f = arc.frame(u, 0.0);
+            assert!(d.normalize().distance(f.tangent) < 1e-2, "u={u}");
+            assert!(f.tangent.dot(f.normal).abs() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn still_bone_has_no_bend() {
+        let m = BoneMotion {
+            j1: Vec2::ZERO,
+            j2: Vec2::new(0.0, -1.0),
+            j2_next: Vec2::new(0.0, -1.0),
+            j3: None,
+        };
+        assert_eq!(solve(&m, &params()), BendSolution::STILL);
+    }
+
+    #[test]
+    fn zero_length_bone_is_still_not_nan() {
+        let m = BoneMotion {
+            j1: Vec2::ONE,
+            j2: Vec2::ONE,
+            j2_next: Vec2::new(5.0, 1.0),
+            j3: Some(Vec2::ZERO),
+        };
+        assert_eq!(solve(&m, &params()).kind, BendKind::Still);
+    }
+
+    #[test]
+    fn smoothing_sums_opposite_neighbours() {
+        assert_eq!(smooth_paper(&[1.0, -3.0, -1.0], false), vec![-2.0, -3.0, -1.0]);
+        assert_eq!(smooth_paper(&[1.0, 2.0, -1.0], true), vec![1.0, 1.0, 0.0]);
+    }
+
+    #[test]
+    fn curves_vanish_along_and_across_and_peak_between() {
+        for curve in [Curve::Paper, Curve::Sin2, Curve::Smoothstep] {
+            for k in 0..4 {
+                let g = k as f32 * std::f32::consts::FRAC_PI_2;
+                assert!(curve.magnitude(g).abs() < 1e-5, "{curve:?} at {g}");
+                assert!((curve.magnitude(g + FRAC_PI_4) - 1.0).abs() < 1e-5, "{curve:?}");
+            }
+        }
+    }
+}

@@ -1,0 +1,180 @@
+//! What the subcommands share: reading a rig with the file named in errors, choosing a clip,
+//! the bend flags, and the exit code of an error.
+
+use anyhow::Context;
+use std::path::Path;
+use toonbend::{ClipId, Rig, RigError};
+
+/// The built-in example character, embedded so that it works from any directory.
+pub const BUILTIN_WALKER: &str = include_str!("../../examples/walk_cycle/walker.json");
+/// The name that selects it on the command line.
+pub const BUILTIN_WALKER_NAME: &str = "builtin:walker";
+
+/// A fault in what the user gave: a bad file, a bad flag value. Exits with code 2.
+#[derive(Debug)]
+pub struct BadInput(pub String);
+
+impl std::fmt::Display for BadInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for BadInput {}
+
+/// 2 for bad input or usage anywhere in the chain, 1 otherwise.
+pub fn exit_code(e: &anyhow::Error) -> u8 {
+    if e.chain().any(|c| c.is::<BadInput>() || c.is::<RigError>()) {
+        2
+    } else {
+        1
+    }
+}
+
+/// A bad-input error with a message.
+pub fn bad_input(message: impl Into<String>) -> anyhow::Error {
+    anyhow::Error::new(BadInput(message.into()))
+}
+
+/// Reads and validates a rig; errors name the file.
+pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
+    let shown = path.display().to_string();
+    if shown == BUILTIN_WALKER_NAME {
+        return Rig::from_json(BUILTIN_WALKER).with_context(|| "the built-in walker is invalid".to_string());
+    }
+    let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => bad_input(format!("{shown}: no such file")),
+        _ => anyhow::Error::new(e).context(format!("{shown}: cannot read")),
+    })?;
+    if meta.is_dir() {
+        return Err(bad_input(format!(
+            "{shown}: is a directory, expected a toonbend/1 JSON file"
+        )));
+    }
+    let limits = toonbend::Limits::default();
+    if meta.len() > limits.max_file_bytes {
+        return Err(bad_input(format!(
+            "{shown}: the file is {} bytes, above the limit max_file_bytes of {} bytes",
+            meta.len(),
+            limits.max_file_bytes
+        )));
+    }
+    let bytes = std::fs::read(path).with_context(|| format!("{shown}: cannot read"))?;
+    Rig::from_slice(&bytes, &limits).map_err(|e| anyhow::Error::new(e).context(shown))
+}
+
+/// The clip named, or the rig's first.
+pub fn choose_clip(rig: &Rig, name: Option<&str>, file: &Path) -> anyhow::Result<ClipId> {
+    match name {
+        Some(n) => rig.clip_id(n).ok_or_else(|| {
+            let known: Vec<&str> = rig.clips().iter().map(|c| c.name()).collect();
+            bad_input(format!(
+                "{}: unknown clip \"{n}\" (the rig has: {})",
+                file.display(),
+                if known.is_empty() {
+                    "no clips".to_string()
+                } else {
+                    known.join(", ")
+                }
+            ))
+        }),
+        None => rig
+            .default_clip()
+            .ok_or_else(|| bad_input(format!("{}: the rig has no clips", file.display()))),
+    }
+}
+
+/// The bend flags shared by every command that solves.
+#[derive(Debug, Clone, clap::Args)]
+pub struct BendFlags {
+    /// Largest bend in degrees, for every bone (0 draws the animation straight).
+    #[arg(long, value_name = "DEG")]
+    pub b_max: Option<f32>,
+    /// Full-bend speed in rig units per second, for every bone.
+    #[arg(long, value_name = "V")]
+    pub v_max: Option<f32>,
+    /// Where motion is measured: `world` (default), or `root` (as on a treadmill).
+    #[arg(long, value_name = "SPACE")]
+    pub motion_space: Option<MotionSpaceArg>,
+    /// Measure motion from the previous frame, as a game must.
+    #[arg(long)]
+    pub causal: bool,
+    /// Smoothing over frames (default: the rig's, normally `paper`).
+    #[arg(long)]
+    pub smoothing: Option<SmoothingArg>,
+    /// The interpolation curve (default: the paper's).
+    #[arg(long)]
+    pub curve: Option<CurveArg>,
+}
+
+/// `--motion-space` values.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum MotionSpaceArg {
+    /// World space.
+    World,
+    /// Relative to the root bone.
+    Root,
+}
+
+/// `--smoothing` values.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum SmoothingArg {
+    /// Raw bends.
+    None,
+    /// The paper's rule.
+    Paper,
+    /// A Gaussian window (sigma 1.5 frames).
+    Gaussian,
+    /// A critically damped spring (40 ms half-life).
+    Spring,
+}
+
+/// `--curve` values.
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+pub enum CurveArg {
+    /// (1 - cos 4x) / 2.
+    Paper,
+    /// |sin 2x|.
+    Sin2,
+    /// A smoothstep between zeros and peaks.
+    Smoothstep,
+}
+
+impl BendFlags {
+    /// The solve options these flags ask for, checked.
+    pub fn options(&self) -> anyhow::Result<toonbend::SolveOptions> {
+        if let Some(b) = self.b_max
+            && !(b.is_finite() && (0.0..=180.0).contains(&b))
+        {
+            return Err(bad_input(format!(
+                "--b-max must be from 0 to 180 degrees, found {b}"
+            )));
+        }
+        if let Some(v) = self.v_max
+            && !(v.is_finite() && v > 0.0)
+        {
+            return Err(bad_input(format!("--v-max must be above 0, found {v}")));
+        }
+        Ok(toonbend::SolveOptions {
+            b_max: self.b_max.map(f32::to_radians),
+            v_max: self.v_max,
+            motion_space: self.motion_space.map(|m| match m {
+                MotionSpaceArg::World => toonbend::MotionSpace::World,
+                MotionSpaceArg::Root => toonbend::MotionSpace::Root,
+            }),
+            smoothing: self.smoothing.map(|s| match s {
+                SmoothingArg::None => toonbend::Smoothing::None,
+                SmoothingArg::Paper => toonbend::Smoothing::Paper,
+                SmoothingArg::Gaussian => toonbend::Smoothing::GAUSSIAN,
+                SmoothingArg::Spring => toonbend::Smoothing::SPRING,
+            }),
+            curve: self.curve.map(|c| match c {
+                CurveArg::Paper => toonbend::Curve::Paper,
+                CurveArg::Sin2 => toonbend::Curve::Sin2,
+                CurveArg::Smoothstep => toonbend::Curve::Smoothstep,
+            }),
+            causal: self.causal,
+            straight: false,
+        })
+    }
+}

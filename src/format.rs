@@ -1,0 +1,419 @@
+//! The `toonbend/1` JSON file form: plain serde structs, read once and turned into a
+//! validated [`Rig`](crate::rig2d::Rig). Nothing outside the loader sees these types.
+//!
+//! Field names and meanings are documented in `docs/format.md`; the JSON Schema in
+//! `schema/toonbend-1.schema.json` is generated from these structs.
+
+use serde::Deserialize;
+use std::fmt;
+use std::marker::PhantomData;
+
+/// The format tags this version reads.
+pub const KNOWN_FORMATS: &[&str] = &["toonbend/1"];
+
+/// The whole file.
+#[derive(Debug, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct RigFile {
+    /// Must be `"toonbend/1"`.
+    pub format: String,
+    /// A name for the character (optional).
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Frames per second of every clip.
+    pub fps: f32,
+    /// Which way the rig's y axis points: `"up"` (default) or `"down"`.
+    #[serde(default)]
+    pub y: YAxisFile,
+    /// Global bend settings; each bendable bone may override some of them.
+    #[serde(default)]
+    pub bend: GlobalBendFile,
+    /// Bones in parents-first order.
+    pub bones: Vec<BoneFile>,
+    /// The art: strokes attached to one bone or to a chain of bones.
+    #[serde(default)]
+    pub strokes: Vec<StrokeFile>,
+    /// Animations by name; the first is the default clip.
+    #[serde(default)]
+    pub clips: OrderedMap<ClipFile>,
+    /// Limits a file may raise for itself (see `docs/format.md`, "Limits").
+    #[serde(default)]
+    pub limits: Option<LimitsFile>,
+}
+
+/// The rig's y-axis direction.
+#[derive(Debug, Default, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum YAxisFile {
+    /// y grows upward (mathematical axes, the default).
+    #[default]
+    Up,
+    /// y grows downward (screen axes).
+    Down,
+}
+
+/// Smoothing of the bends over a clip's frames.
+#[derive(Debug, Default, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum SmoothingFile {
+    /// No smoothing.
+    None,
+    /// The paper's rule (section 5.6), the default.
+    #[default]
+    Paper,
+    /// A windowed Gaussian over the frames.
+    Gaussian,
+    /// A critically damped spring following the raw bend.
+    Spring,
+}
+
+/// Where motion is measured.
+#[derive(Debug, Default, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum MotionSpaceFile {
+    /// World space: a travelling walk bends from its travel (the default).
+    #[default]
+    World,
+    /// Relative to the root bone's position: a walk bends as on a treadmill.
+    Root,
+}
+
+/// Global bend settings.
+#[derive(Debug, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields, default)]
+pub struct GlobalBendFile {
+    /// The largest bend, as the arc's central angle in degrees (0 to 180). Default 40.
+    pub b_max_deg: f32,
+    /// The end-joint speed in rig units per second that gives the full bend. Default 300.
+    pub v_max: f32,
+    /// The child-joint threshold in degrees. Default 30.
+    pub alpha_deg: f32,
+    /// How bends are smoothed over frames. Default `paper`.
+    pub smoothing: SmoothingFile,
+    /// Where motion is measured. Default `world`.
+    pub motion_space: MotionSpaceFile,
+    /// How close to its limit (degrees) a hinge counts as hyperextended. Default 1.
+    pub hinge_tolerance_deg: f32,
+}
+
+impl Default for GlobalBendFile {
+    fn default() -> Self {
+        GlobalBendFile {
+            b_max_deg: 40.0,
+            v_max: 300.0,
+            alpha_deg: 30.0,
+            smoothing: SmoothingFile::Paper,
+            motion_space: MotionSpaceFile::World,
+            hinge_tolerance_deg: 1.0,
+        }
+    }
+}
+
+/// One bone of the setup pose.
+#[derive(Debug, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct BoneFile {
+    /// A unique name.
+    pub name: String,
+    /// The parent bone's name; it must come earlier in `bones`. Absent for a root.
+    #[serde(default)]
+    pub parent: Option<String>,
+    /// Offset of the bone's start along the parent's axis (or world x for a root).
+    #[serde(default)]
+    pub x: f32,
+    /// Offset of the bone's start across the parent's axis (or world y for a root).
+    #[serde(default)]
+    pub y: f32,
+    /// Rotation relative to the parent, in degrees (counter-clockwise when y is up).
+    #[serde(default)]
+    pub rotation: f32,
+    /// Length, greater than zero.
+    pub length: f32,
+    /// Present on bones that bend.
+    #[serde(default)]
+    pub bend: Option<BoneBendFile>,
+}
+
+/// The bend settings of one bendable bone.
+#[derive(Debug, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct BoneBendFile {
+    /// `1` or `-1`: the side of the bone that is its front (`front * perp(axis)`).
+    pub front: i32,
+    /// The child bone whose end is `j3` (for instance the foot, for the shin).
+    #[serde(default)]
+    pub child: Option<String>,
+    /// `1` (favours concave, as ankle and elbow) or `-1` (favours convex, as the knee). Default 1.
+    #[serde(default = "one")]
+    pub child_bias: i32,
+    /// The child threshold in degrees; the global `alpha_deg` when absent.
+    #[serde(default)]
+    pub alpha_deg: Option<f32>,
+    /// The largest bend in degrees; the global `b_max_deg` when absent.
+    #[serde(default)]
+    pub b_max_deg: Option<f32>,
+    /// The full-bend speed; the global `v_max` when absent.
+    #[serde(default)]
+    pub v_max: Option<f32>,
+    /// The hinge at this bone's start: its largest interior angle in degrees (180 = straight).
+    /// At that limit the bone and its parent bend as one. Absent: never hyperextends.
+    #[serde(default)]
+    pub hinge_limit_deg: Option<f32>,
+}
+
+fn one() -> i32 {
+    1
+}
+
+/// What a stroke draws.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum StrokeKindFile {
+    /// A tapered tube along an open centreline: width from `width[0]` to `width[1]`.
+    Limb,
+    /// A filled closed shape with an ink outline.
+    Shape,
+    /// An ink line of constant width, not filled.
+    Line,
+}
+
+/// A piece of art.
+#[derive(Debug, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct StrokeFile {
+    /// A unique name.
+    pub name: String,
+    /// One bone, or a chain in which each bone is the child of the one before.
+    pub bones: Vec<String>,
+    /// `limb`, `shape` or `line`.
+    pub kind: StrokeKindFile,
+    /// SVG path data in the bone's local frame (x along the bone from its start, y across);
+    /// on a chain, x runs along the whole chain.
+    pub path: String,
+    /// Limb width at the start and end of the centreline; for `shape` and `line`, unused.
+    #[serde(default)]
+    pub width: Option<[f32; 2]>,
+    /// Fill colour `#rrggbb` or `#rrggbbaa`; absent: not filled.
+    #[serde(default)]
+    pub fill: Option<String>,
+    /// Ink (outline) colour; absent: no outline.
+    #[serde(default)]
+    pub ink: Option<String>,
+    /// Ink width in rig units. Default 2.
+    #[serde(default = "two")]
+    pub ink_width: f32,
+    /// Draw order: lower first. Ties keep file order. Default 0.
+    #[serde(default)]
+    pub order: i32,
+}
+
+fn two() -> f32 {
+    2.0
+}
+
+/// One animation.
+#[derive(Debug, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct ClipFile {
+    /// Length in frames (at least 1). Keys may sit at frames `0..=frames`.
+    pub frames: u32,
+    /// Whether the clip loops: its frame `frames` is the next cycle's frame 0.
+    #[serde(default, rename = "loop")]
+    pub looping: bool,
+    /// Per-bone timelines, by bone name.
+    #[serde(default)]
+    pub timelines: OrderedMap<BoneTimelinesFile>,
+    /// Per-bone keyed changes of the computed bend, by bone name.
+    #[serde(default)]
+    pub overrides: OrderedMap<OverrideFile>,
+}
+
+/// The timelines of one bone.
+#[derive(Debug, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct BoneTimelinesFile {
+    /// Degrees added to the setup rotation.
+    #[serde(default)]
+    pub rotate: Vec<KeyFile<f32>>,
+    /// `[x, y]` added to the setup offset.
+    #[serde(default)]
+    pub translate: Vec<KeyFile<[f32; 2]>>,
+    /// Factor on the bone's length (and on its children's offsets along it).
+    #[serde(default)]
+    pub stretch: Vec<KeyFile<f32>>,
+}
+
+/// The keyed manual control of one bone's bend (section 6): `replace`, then `scale`, then `add`.
+#[derive(Debug, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct OverrideFile {
+    /// Degrees added to the bend.
+    #[serde(default)]
+    pub add: Vec<KeyFile<f32>>,
+    /// Factor on the bend.
+    #[serde(default)]
+    pub scale: Vec<KeyFile<f32>>,
+    /// Degrees that replace the bend, between the first and last key only.
+    #[serde(default)]
+    pub replace: Vec<KeyFile<f32>>,
+}
+
+/// One key.
+#[derive(Debug, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct KeyFile<T> {
+    /// The frame (may be fractional), from 0 to the clip's `frames`.
+    pub frame: f32,
+    /// The value at that frame.
+    pub value: T,
+    /// How the value moves to the next key: `"linear"` (default), `"stepped"`, or
+    /// `[cx1, cy1, cx2, cy2]`, a cubic Bezier on normalized time and value as in Spine.
+    #[serde(default)]
+    pub curve: CurveFile,
+}
+
+/// Interpolation from one key to the next.
+#[derive(Debug, Default, Clone, Copy, PartialEq)]
+pub enum CurveFile {
+    /// Straight line.
+    #[default]
+    Linear,
+    /// Hold the value until the next key.
+    Stepped,
+    /// Cubic Bezier `(0,0) (cx1,cy1) (cx2,cy2) (1,1)` on normalized time and value.
+    Bezier([f32; 4]),
+}
+
+impl<'de> Deserialize<'de> for CurveFile {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = CurveFile;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("\"linear\", \"stepped\" or an array [cx1, cy1, cx2, cy2]")
+            }
+            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<CurveFile, E> {
+                match s {
+                    "linear" => Ok(CurveFile::Linear),
+                    "stepped" => Ok(CurveFile::Stepped),
+                    other => Err(E::invalid_value(serde::de::Unexpected::Str(other), &self)),
+                }
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<CurveFile, A::Error> {
+                let mut c = [0.0f32; 4];
+                for (i, slot) in c.iter_mut().enumerate() {
+                    *slot = seq
+                        .next_element()?
+                        .ok_or_else(|| serde::de::Error::invalid_length(i, &self))?;
+                }
+                if seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
+                    return Err(serde::de::Error::invalid_length(5, &self));
+                }
+                Ok(CurveFile::Bezier(c))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for CurveFile {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Curve".into()
+    }
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "description": "Interpolation to the next key: \"linear\", \"stepped\", or a cubic Bezier [cx1, cy1, cx2, cy2] on normalized time and value.",
+            "oneOf": [
+                { "type": "string", "enum": ["linear", "stepped"] },
+                { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 }
+            ]
+        })
+    }
+}
+
+/// Limits a file may raise for itself; each absent field keeps the default.
+#[derive(Debug, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct LimitsFile {
+    /// Most bones.
+    #[serde(default)]
+    pub max_bones: Option<usize>,
+    /// Most strokes.
+    #[serde(default)]
+    pub max_strokes: Option<usize>,
+    /// Most keys over all timelines.
+    #[serde(default)]
+    pub max_keys: Option<usize>,
+    /// Most frames in one clip.
+    #[serde(default)]
+    pub max_frames: Option<u32>,
+    /// Most segments in one stroke's path.
+    #[serde(default)]
+    pub max_path_segments: Option<usize>,
+    /// Deepest bone hierarchy.
+    #[serde(default)]
+    pub max_depth: Option<usize>,
+}
+
+/// A JSON object read in file order, refusing duplicate keys (serde_json keeps the last).
+#[derive(Debug)]
+pub struct OrderedMap<V>(pub Vec<(String, V)>);
+
+impl<V> Default for OrderedMap<V> {
+    fn default() -> Self {
+        OrderedMap(Vec::new())
+    }
+}
+
+impl<'de, V: Deserialize<'de>> Deserialize<'de> for OrderedMap<V> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visit<V>(PhantomData<V>);
+        impl<'de, V: Deserialize<'de>> serde::de::Visitor<'de> for Visit<V> {
+            type Value = OrderedMap<V>;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("an object keyed by name")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+                let mut out: Vec<(String, V)> = Vec::new();
+                while let Some(key) = map.next_key::<String>()? {
+                    if out.iter().any(|(k, _)| *k == key) {
+                        return Err(serde::de::Error::custom(format_args!("duplicate name \"{key}\"")));
+                    }
+                    let value = map.next_value()?;
+                    out.push((key, value));
+                }
+                Ok(OrderedMap(out))
+            }
+        }
+        d.deserialize_map(Visit(PhantomData))
+    }
+}
+
+#[cfg(feature = "schema")]
+impl<V: schemars::JsonSchema> schemars::JsonSchema for OrderedMap<V> {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        format!("Map_of_{}", V::schema_name()).into()
+    }
+    fn json_schema(generator: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let value = generator.subschema_for::<V>();
+        schemars::json_schema!({
+            "type": "object",
+            "additionalProperties": value
+        })
+    }
+}

@@ -1,0 +1,142 @@
+//! Stroke geometry apart from pixels: SVG path data parsed into Bezier paths, flattened so
+//! that the bent curve stays within a tolerance, and carried through each bone's arc.
+
+use kurbo::BezPath;
+
+/// Why path data could not be read.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PathError {
+    /// The text is not SVG path data.
+    #[error("path data does not parse at byte {offset}: {message}")]
+    Syntax {
+        /// Byte offset of the fault.
+        offset: usize,
+        /// What the parser found.
+        message: String,
+    },
+    /// More segments than the limit allows.
+    #[error("path has {found} segments or more, above the limit")]
+    TooManySegments {
+        /// Segments counted when the limit was passed.
+        found: usize,
+    },
+}
+
+/// Parses SVG path data (every command, relative and absolute) into a [`BezPath`].
+///
+/// # Errors
+/// [`PathError::Syntax`] with the byte offset of the first fault, or
+/// [`PathError::TooManySegments`] once more than `max_segments` are read.
+pub fn parse_path(data: &str, max_segments: usize) -> Result<BezPath, PathError> {
+    use svgtypes::SimplePathSegment as S;
+    let mut path = BezPath::new();
+    let mut count = 0usize;
+    let mut open = false;
+    for segment in svgtypes::SimplifyingPathParser::from(data) {
+        let segment = segment.map_err(|e| syntax(data, &e))?;
+        count += 1;
+        if count > max_segments {
+            return Err(PathError::TooManySegments { found: count });
+        }
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && x.abs() < 1e9);
+        let ok = match segment {
+            S::MoveTo { x, y } => {
+                path.move_to((x, y));
+                open = true;
+                finite(&[x, y])
+            }
+            S::LineTo { x, y } => {
+                path.line_to((x, y));
+                finite(&[x, y])
+            }
+            S::CurveTo { x1, y1, x2, y2, x, y } => {
+                path.curve_to((x1, y1), (x2, y2), (x, y));
+                finite(&[x1, y1, x2, y2, x, y])
+            }
+            S::Quadratic { x1, y1, x, y } => {
+                path.quad_to((x1, y1), (x, y));
+                finite(&[x1, y1, x, y])
+            }
+            S::ClosePath => {
+                path.close_path();
+                true
+            }
+        };
+        if !ok {
+            return Err(PathError::Syntax {
+                offset: 0,
+                message: "a coordinate is not finite or above 1e9 in magnitude".into(),
+            });
+        }
+    }
+    if !open && !data.trim().is_empty() {
+        return Err(PathError::Syntax {
+            offset: 0,
+            message: "expected a moveto (M or m) first".into(),
+        });
+    }
+    if data.trim().is_empty() {
+        return Err(PathError::Syntax {
+            offset: 0,
+            message: "empty path data".into(),
+        });
+    }
+    Ok(path)
+}
+
+fn syntax(data: &str, e: &svgtypes::Error) -> PathError {
+    use svgtypes::Error as E;
+    // svgtypes counts positions in characters from 1; report byte offsets from 0.
+    let char_pos = match e {
+        E::UnexpectedData(p) | E::InvalidChar(_, p) | E::InvalidString(_, p) | E::InvalidNumber(p) => {
+            Some(*p)
+        }
+        _ => None,
+    };
+    let offset = match char_pos {
+        Some(p) => data
+            .char_indices()
+            .nth(p.saturating_sub(1))
+            .map_or(data.len(), |(i, _)| i),
+        None => data.len(),
+    };
+    let message = e.to_string();
+    let message = match message.rfind(" at position ") {
+        Some(i) => message[..i].to_string(),
+        None => message,
+    };
+    PathError::Syntax { offset, message }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_relative_and_absolute_commands() {
+        let p = parse_path("M0,0 l10,0 h5 v5 c1,1 2,2 3,3 q1,1 2,0 z", 100).unwrap();
+        assert!(p.elements().len() >= 6);
+    }
+
+    #[test]
+    fn reports_the_byte_offset_of_a_fault() {
+        match parse_path("M0,0 L10,0 X5", 100) {
+            Err(PathError::Syntax { offset, .. }) => assert_eq!(offset, 11),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn refuses_a_path_without_moveto_and_an_empty_one() {
+        assert!(parse_path("L10,0", 100).is_err());
+        assert!(parse_path("   ", 100).is_err());
+    }
+
+    #[test]
+    fn counts_segments_against_the_limit() {
+        assert!(matches!(
+            parse_path("M0,0 L1,0 L2,0 L3,0", 3),
+            Err(PathError::TooManySegments { .. })
+        ));
+    }
+}

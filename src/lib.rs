@@ -1,0 +1,84 @@
+//! # toonbend
+//!
+//! Cartoon limb bending for 2D skeletal animation: the method of Noble & Tang, *Expressive
+//! and Dynamic Deformation of Animated Computer-Generated Characters* (2006), carried to planar
+//! rigs whose limbs are vector strokes.
+//!
+//! Each bendable bone gets, on every frame, a bend: the central angle of a circular arc
+//! through its two joints, chosen from how fast its end joint moves and at what angle to the
+//! bone (convex or concave), skewed by its child joint, merged with its parent at a
+//! hyperextended hinge, smoothed over the frames and open to keyed manual overrides. The
+//! bone's art is then carried on that arc, so limbs bow like rubber hoses while every joint
+//! stays where the skeleton puts it.
+//!
+//! ```
+//! use toonbend::{Rig, ClipBends, SolveOptions};
+//!
+//! let rig = Rig::from_json(r#"{
+//!   "format": "toonbend/1", "fps": 24,
+//!   "bones": [
+//!     { "name": "hip", "length": 1 },
+//!     { "name": "thigh", "parent": "hip", "rotation": -90, "length": 40,
+//!       "bend": { "front": 1 } }
+//!   ],
+//!   "clips": { "swing": { "frames": 12, "loop": true, "timelines": {
+//!     "thigh": { "rotate": [ { "frame": 0, "value": -30 }, { "frame": 6, "value": 30 } ] }
+//!   } } }
+//! }"#)?;
+//! let clip = rig.clip_id("swing").unwrap();
+//! let bends = ClipBends::solve(&rig, clip, &SolveOptions::default());
+//! let thigh = rig.bone_id("thigh").unwrap();
+//! // The swinging thigh bends on some frame, and never past b_max (40 degrees by default).
+//! let most = bends.series(thigh).iter().fold(0.0f32, |m, b| m.max(b.abs()));
+//! assert!(most > 0.01 && most <= 40f32.to_radians());
+//! # Ok::<(), toonbend::RigError>(())
+//! ```
+//!
+//! ## Conventions
+//! - **Units**: lengths in rig units; speeds in rig units per second; time in frames at the
+//!   rig's `fps`. Angles are **degrees in files** and on the command line, **radians in the API**.
+//! - **Axes**: the rig's own; `"y": "up"` (default) or `"down"` only tells the renderer which
+//!   way to draw. A positive rotation turns from +x toward +y.
+//! - **A bone's local frame**: x along the bone from its start joint, y a quarter turn from it
+//!   (`perp(x, y) = (-y, x)`).
+//! - **`front`**: `+1` or `-1` per bendable bone; the bone's front normal is `front * perp(axis)`.
+//!   For a character facing +x with y up and limbs hanging down, `+1` is forward.
+//! - **Sign of a bend**: positive is convex, the bone's middle bulging toward its front;
+//!   negative is concave.
+//!
+//! ## Layers
+//! - [`bend`]: the math of one bone on one frame, the paper's smoothing, the arc. Depends on
+//!   `glam` alone.
+//! - [`rig2d`] (the validated model), [`format`] (its serde file form) and [`load`] (checks,
+//!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends).
+//! - With the `render` feature: `geom` (stroke geometry) and `render` (tiny-skia).
+//!
+//! ## Features
+//! - `render` (default): stroke geometry, rasterizing, PNG/GIF encoding, figures.
+//! - `cli` (default): the `toonbend` binary.
+//! - `schema` (default): `schemars` derives, for the published JSON Schema.
+//!
+//! With `default-features = false` the crate is the rig model, the format and the bend math on
+//! `glam`, `serde`, `serde_json` and `thiserror`.
+//!
+//! ## Limitations
+//! - Planar rigs only; bones bend in the rig's plane.
+//! - Only pairs hyperextend: a bone and its parent, never three bones as one.
+//! - Without the `render` feature, stroke path data is kept as text and not parsed.
+
+pub mod anim;
+pub mod bend;
+pub mod error;
+pub mod format;
+#[cfg(feature = "render")]
+pub mod geom;
+pub mod load;
+pub mod rig2d;
+pub mod solve;
+
+pub use anim::{BonePose, Pose, sample, sample_into};
+pub use bend::{BendKind, BendParams, BendSolution, BoneArc, BoneMotion, Curve};
+pub use error::{Issue, LimitExceeded, Problem, RigError};
+pub use load::Limits;
+pub use rig2d::{BoneId, ClipId, MotionSpace, Rig, Smoothing};
+pub use solve::{BendStats, BoneDeform, BoneFrame, ClipBends, SolveOptions};
