@@ -417,3 +417,20 @@ impl<V: schemars::JsonSchema> schemars::JsonSchema for OrderedMap<V> {
         })
     }
 }
+
+/// The JSON Schema of the `toonbend/1` format, as pretty-printed JSON.
+///
+/// The committed `schema/toonbend-1.schema.json` is this text; a test keeps the two equal.
+#[cfg(feature = "schema")]
+#[must_use]
+pub fn json_schema() -> String {
+    let mut schema = schemars::schema_for!(RigFile);
+    schema.insert(
+        "$id".into(),
+        "https://toonbend.invalid/schema/toonbend-1.schema.json".into(),
+    );
+    schema.insert("title".into(), "toonbend/1 rig".into());
+    let mut text = serde_json::to_string_pretty(&schema).expect("a schema is plain JSON");
+    text.push('\n');
+    text
+}
