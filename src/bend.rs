@@ -55,6 +55,90 @@ pub enum Curve {
     Sin2,
     /// A smoothstep in the distance to the nearest zero: flatter near the zeros and the peak.
     Smoothstep,
+    /// A user's table over the first half lobe, mirrored into a symmetric curve.
+    Table(CurveTable),
+}
+
+/// A magnitude curve given as samples over the first half lobe, `gamma` from 0 to `pi/4`.
+///
+/// The curve is mirrored about `pi/4` and repeated every `pi/2`, so it is symmetric and zero
+/// along and across the bone whatever the samples are between.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurveTable {
+    samples: [f32; CurveTable::SAMPLES],
+}
+
+/// Why a curve table was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CurveTableError {
+    /// Fewer than two samples, or more than 1024.
+    Count(usize),
+    /// A sample outside 0 to 1, or not finite.
+    Range {
+        /// Which sample.
+        index: usize,
+        /// Its value.
+        value: f32,
+    },
+    /// The first sample must be 0: no bend for motion along the bone.
+    NotZeroAtZero(f32),
+}
+
+// Written out rather than derived: this module depends on glam alone.
+impl std::fmt::Display for CurveTableError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CurveTableError::Count(n) => write!(f, "a curve table needs 2 to 1024 samples, found {n}"),
+            CurveTableError::Range { index, value } => {
+                write!(f, "sample {index} is {value}; samples must be from 0 to 1")
+            }
+            CurveTableError::NotZeroAtZero(v) => write!(
+                f,
+                "the first sample must be 0 (no bend for motion along the bone), found {v}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for CurveTableError {}
+
+impl CurveTable {
+    /// Samples kept after resampling.
+    pub const SAMPLES: usize = 33;
+
+    /// A table from evenly spaced samples over `gamma` in `[0, pi/4]` (the first is at 0).
+    ///
+    /// # Errors
+    /// When there are fewer than 2 or more than 1024 samples, a sample is outside `[0, 1]`,
+    /// or the first is not 0.
+    pub fn new(samples: &[f32]) -> Result<CurveTable, CurveTableError> {
+        if !(2..=1024).contains(&samples.len()) {
+            return Err(CurveTableError::Count(samples.len()));
+        }
+        for (index, &value) in samples.iter().enumerate() {
+            if !(0.0..=1.0).contains(&value) {
+                return Err(CurveTableError::Range { index, value });
+            }
+        }
+        if samples[0] != 0.0 {
+            return Err(CurveTableError::NotZeroAtZero(samples[0]));
+        }
+        let mut out = [0.0; CurveTable::SAMPLES];
+        let last = (samples.len() - 1) as f32;
+        for (i, slot) in out.iter_mut().enumerate() {
+            let x = i as f32 / (CurveTable::SAMPLES - 1) as f32 * last;
+            let k = (x.floor() as usize).min(samples.len() - 2);
+            *slot = samples[k] + (samples[k + 1] - samples[k]) * (x - k as f32);
+        }
+        Ok(CurveTable { samples: out })
+    }
+
+    /// The value at `x` in `[0, 1]` of the half lobe.
+    fn at(&self, x: f32) -> f32 {
+        let f = x.clamp(0.0, 1.0) * (CurveTable::SAMPLES - 1) as f32;
+        let k = (f.floor() as usize).min(CurveTable::SAMPLES - 2);
+        self.samples[k] + (self.samples[k + 1] - self.samples[k]) * (f - k as f32)
+    }
 }
 
 impl Curve {
@@ -65,13 +149,18 @@ impl Curve {
             Curve::Paper => (1.0 - (4.0 * gamma).cos()) / 2.0,
             Curve::Sin2 => (2.0 * gamma).sin().abs(),
             Curve::Smoothstep => {
-                // Distance to the nearest multiple of pi/2, as a fraction of pi/4 (0..1).
-                let q = gamma.rem_euclid(std::f32::consts::FRAC_PI_2);
-                let x = (q.min(std::f32::consts::FRAC_PI_2 - q) / FRAC_PI_4).clamp(0.0, 1.0);
+                let x = half_lobe(gamma);
                 x * x * (3.0 - 2.0 * x)
             }
+            Curve::Table(table) => table.at(half_lobe(gamma)),
         }
     }
+}
+
+/// The distance of `gamma` to the nearest multiple of `pi/2`, as a fraction of `pi/4` (0..1).
+fn half_lobe(gamma: f32) -> f32 {
+    let q = gamma.rem_euclid(std::f32::consts::FRAC_PI_2);
+    (q.min(std::f32::consts::FRAC_PI_2 - q) / FRAC_PI_4).clamp(0.0, 1.0)
 }
 
 /// The per-bone settings of the solve. Angles in radians.
@@ -504,8 +593,21 @@ mod tests {
     }
 
     #[test]
+    fn curve_tables_are_checked() {
+        assert!(CurveTable::new(&[0.0]).is_err());
+        assert!(CurveTable::new(&[0.1, 1.0]).is_err());
+        assert!(CurveTable::new(&[0.0, 1.5]).is_err());
+        let t = CurveTable::new(&[0.0, 1.0]).unwrap();
+        // A linear half lobe: halfway to the peak at pi/8, mirrored past pi/4.
+        let c = Curve::Table(t);
+        assert!((c.magnitude(std::f32::consts::PI / 8.0) - 0.5).abs() < 1e-4);
+        assert!((c.magnitude(3.0 * std::f32::consts::PI / 8.0) - 0.5).abs() < 1e-4);
+    }
+
+    #[test]
     fn curves_vanish_along_and_across_and_peak_between() {
-        for curve in [Curve::Paper, Curve::Sin2, Curve::Smoothstep] {
+        let table = Curve::Table(CurveTable::new(&[0.0, 0.2, 0.7, 1.0]).unwrap());
+        for curve in [Curve::Paper, Curve::Sin2, Curve::Smoothstep, table] {
             for k in 0..4 {
                 let g = k as f32 * std::f32::consts::FRAC_PI_2;
                 assert!(curve.magnitude(g).abs() < 1e-5, "{curve:?} at {g}");

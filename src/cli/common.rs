@@ -102,8 +102,10 @@ pub struct BendFlags {
     /// Smoothing over frames (default: the rig's, normally `paper`).
     #[arg(long)]
     pub smoothing: Option<SmoothingArg>,
-    /// The interpolation curve (default: the paper's).
-    #[arg(long)]
+    /// The interpolation curve: `paper` (default), `sin2`, `smoothstep`, or `table:FILE` (samples
+    /// from 0 to 1 over the first half lobe, theta 0 to 45 degrees, as numbers separated by
+    /// commas or white space; the first must be 0).
+    #[arg(long, value_parser = parse_curve, value_name = "CURVE")]
     pub curve: Option<CurveArg>,
 }
 
@@ -130,14 +132,52 @@ pub enum SmoothingArg {
 }
 
 /// `--curve` values.
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+#[derive(Debug, Clone)]
 pub enum CurveArg {
-    /// (1 - cos 4x) / 2.
-    Paper,
-    /// |sin 2x|.
-    Sin2,
-    /// A smoothstep between zeros and peaks.
-    Smoothstep,
+    /// A curve by name.
+    Named(toonbend::Curve),
+    /// A table read from a file.
+    Table(std::path::PathBuf),
+}
+
+fn parse_curve(s: &str) -> Result<CurveArg, String> {
+    match s {
+        "paper" => Ok(CurveArg::Named(toonbend::Curve::Paper)),
+        "sin2" => Ok(CurveArg::Named(toonbend::Curve::Sin2)),
+        "smoothstep" => Ok(CurveArg::Named(toonbend::Curve::Smoothstep)),
+        _ => match s.strip_prefix("table:") {
+            Some(file) if !file.is_empty() => Ok(CurveArg::Table(file.into())),
+            _ => Err("expected paper, sin2, smoothstep or table:FILE".into()),
+        },
+    }
+}
+
+impl CurveArg {
+    /// The curve, reading a table file if one is named.
+    pub fn curve(&self) -> anyhow::Result<toonbend::Curve> {
+        match self {
+            CurveArg::Named(c) => Ok(*c),
+            CurveArg::Table(path) => {
+                let shown = path.display();
+                let text = std::fs::read_to_string(path)
+                    .map_err(|e| bad_input(format!("{shown}: cannot read: {e}")))?;
+                let mut samples = Vec::new();
+                for (i, word) in text
+                    .split(|c: char| c == ',' || c.is_whitespace())
+                    .filter(|w| !w.is_empty())
+                    .enumerate()
+                {
+                    let v: f32 = word
+                        .parse()
+                        .map_err(|_| bad_input(format!("{shown}: sample {i} \"{word}\" is not a number")))?;
+                    samples.push(v);
+                }
+                toonbend::bend::CurveTable::new(&samples)
+                    .map(toonbend::Curve::Table)
+                    .map_err(|e| bad_input(format!("{shown}: {e}")))
+            }
+        }
+    }
 }
 
 impl BendFlags {
@@ -168,11 +208,7 @@ impl BendFlags {
                 SmoothingArg::Gaussian => toonbend::Smoothing::GAUSSIAN,
                 SmoothingArg::Spring => toonbend::Smoothing::SPRING,
             }),
-            curve: self.curve.map(|c| match c {
-                CurveArg::Paper => toonbend::Curve::Paper,
-                CurveArg::Sin2 => toonbend::Curve::Sin2,
-                CurveArg::Smoothstep => toonbend::Curve::Smoothstep,
-            }),
+            curve: self.curve.as_ref().map(CurveArg::curve).transpose()?,
             causal: self.causal,
             straight: false,
         })
