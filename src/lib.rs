@@ -72,6 +72,7 @@ pub mod error;
 pub mod format;
 #[cfg(feature = "render")]
 pub mod geom;
+pub mod line_of_action;
 pub mod load;
 pub mod rig2d;
 pub mod solve;

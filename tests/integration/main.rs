@@ -2,6 +2,7 @@
 
 mod bend_vectors;
 mod format_doc;
+mod line_of_action;
 mod properties;
 mod schema;
 mod support;
