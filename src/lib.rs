@@ -75,6 +75,7 @@ pub mod geom;
 pub mod line_of_action;
 pub mod load;
 pub mod rig2d;
+pub mod sbend;
 pub mod solve;
 
 pub use anim::{BonePose, Pose, sample, sample_into};
