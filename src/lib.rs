@@ -51,7 +51,8 @@
 //!   `glam` alone.
 //! - [`rig2d`] (the validated model), [`format`] (its serde file form) and [`load`] (checks,
 //!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends).
-//! - With the `render` feature: `geom` (stroke geometry) and `render` (tiny-skia).
+//! - With the `render` feature: `geom` (stroke geometry) and `render` (tiny-skia), and `figure`
+//!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output).
 //!
 //! ## Features
 //! - `render` (default): stroke geometry, rasterizing, PNG/GIF encoding, figures.
@@ -69,6 +70,8 @@
 pub mod anim;
 pub mod bend;
 pub mod error;
+#[cfg(feature = "render")]
+pub mod figure;
 pub mod format;
 #[cfg(feature = "render")]
 pub mod geom;

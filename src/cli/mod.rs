@@ -1,7 +1,9 @@
 //! Subcommands of the `toonbend` binary, one module each, and what they share.
 
 mod common;
+mod curves;
 mod inspect;
+mod output;
 
 use clap::{Parser, Subcommand};
 
@@ -27,6 +29,8 @@ enum Command {
     Validate(inspect::ValidateArgs),
     /// Print the bend of every bendable bone on every frame of a clip.
     Inspect(inspect::InspectArgs),
+    /// Plot the bend interpolation curve against the direction of motion (the paper's Figure 8).
+    Curves(curves::CurvesArgs),
 }
 
 /// Runs the parsed command line.
@@ -34,5 +38,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),
+        Command::Curves(a) => curves::curves(&a),
     }
 }

@@ -1,0 +1,92 @@
+//! `curves`: the paper's Figure 8, the interpolation curve with and without child influence.
+
+use std::path::PathBuf;
+
+use toonbend::figure::{CurvePlot, FigureError, plot_curves_png};
+
+use super::common::bad_input;
+use super::output::{check_extension, check_output, write_file};
+
+/// `toonbend curves -o FILE.png`.
+#[derive(Debug, clap::Args)]
+pub struct CurvesArgs {
+    /// The PNG file to write.
+    #[arg(short, long, value_name = "FILE.png")]
+    output: PathBuf,
+    /// Image size in pixels.
+    #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
+    size: (u32, u32),
+    /// Replace the output file if it exists.
+    #[arg(long)]
+    force: bool,
+    /// Draw every curve (paper, sin2, smoothstep), each in its own colour.
+    #[arg(long)]
+    all_curves: bool,
+    /// The child joint's threshold alpha, degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 60.0)]
+    alpha: f32,
+    /// The angle phi the limb turns at the child joint, degrees (the skew is alpha - phi).
+    #[arg(long, value_name = "DEG", default_value_t = 40.0)]
+    phi: f32,
+}
+
+/// Parses `WIDTHxHEIGHT`, as `1200x900`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("expected WIDTHxHEIGHT such as 1200x900, found \"{s}\""))?;
+    let side = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|&n| n > 0)
+            .ok_or_else(|| format!("expected WIDTHxHEIGHT with whole numbers above 0, found \"{s}\""))
+    };
+    Ok((side(w)?, side(h)?))
+}
+
+pub fn curves(a: &CurvesArgs) -> anyhow::Result<()> {
+    check_extension(&a.output, "png")?;
+    check_output(&a.output, a.force)?;
+    for (flag, v) in [("--alpha", a.alpha), ("--phi", a.phi)] {
+        if !(v.is_finite() && (0.0..=180.0).contains(&v)) {
+            return Err(bad_input(format!(
+                "{flag} must be from 0 to 180 degrees, found {v}"
+            )));
+        }
+    }
+    let plot = CurvePlot {
+        width: a.size.0,
+        height: a.size.1,
+        alpha_deg: a.alpha,
+        phi_deg: a.phi,
+        curves: if a.all_curves {
+            CurvePlot::all_curves()
+        } else {
+            CurvePlot::default().curves
+        },
+        ..CurvePlot::default()
+    };
+    let png = plot_curves_png(&plot).map_err(|e| match e {
+        FigureError::BadSize { .. } => bad_input(format!("--size: {e}")),
+        other => anyhow::Error::new(other).context("cannot draw the curves"),
+    })?;
+    write_file(&a.output, &png, a.force)?;
+    eprintln!("wrote {}", a.output.display());
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_size;
+
+    #[test]
+    fn sizes_parse_and_bad_ones_say_what_was_expected() {
+        assert_eq!(parse_size("1200x900"), Ok((1200, 900)));
+        assert_eq!(parse_size("64X48"), Ok((64, 48)));
+        for bad in ["1200", "0x10", "axb", "12x", "-3x4"] {
+            let e = parse_size(bad).unwrap_err();
+            assert!(e.contains("WIDTHxHEIGHT") && e.contains(bad), "{e}");
+        }
+    }
+}

@@ -1,0 +1,241 @@
+use super::*;
+use tiny_skia::{Color, Paint, Rect, Transform};
+
+/// A cartoon-like frame: paper background, a moving disc with an anti-aliased edge, a bar.
+fn frame(i: u32, w: u32, h: u32) -> Pixmap {
+    let mut p = Pixmap::new(w, h).unwrap();
+    p.fill(Color::from_rgba8(0xf6, 0xf1, 0xe7, 255));
+    let mut paint = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
+    paint.set_color(Color::from_rgba8(0xd9, 0x48, 0x3b, 255));
+    let path =
+        tiny_skia::PathBuilder::from_circle(10.0 + 3.3 * i as f32, h as f32 / 2.0, h as f32 / 4.0).unwrap();
+    p.fill_path(
+        &path,
+        &paint,
+        tiny_skia::FillRule::Winding,
+        Transform::identity(),
+        None,
+    );
+    paint.set_color(Color::from_rgba8(0x2f, 0x4b, 0x8f, 255));
+    p.fill_rect(
+        Rect::from_xywh(0.0, h as f32 - 6.0, w as f32, 6.0).unwrap(),
+        &paint,
+        Transform::identity(),
+        None,
+    );
+    p
+}
+
+fn rgb_of(p: &Pixmap) -> Vec<[u8; 3]> {
+    p.pixels()
+        .iter()
+        .map(|c| [c.red(), c.green(), c.blue()])
+        .collect()
+}
+
+fn max_err(a: &[[u8; 3]], b: &[[u8; 3]]) -> (u8, f64) {
+    let mut worst = 0;
+    let mut sum = 0u64;
+    for (x, y) in a.iter().zip(b) {
+        for ch in 0..3 {
+            let d = x[ch].abs_diff(y[ch]);
+            worst = worst.max(d);
+            sum += u64::from(d);
+        }
+    }
+    (worst, sum as f64 / (a.len() * 3) as f64)
+}
+
+#[test]
+fn delays_add_up_to_the_clip_length() {
+    let d = FrameDelays::new(24.0, 100).unwrap();
+    let delays: Vec<u64> = (0..24).map(|i| d.delay(i)).collect();
+    assert_eq!(delays.iter().sum::<u64>(), 100);
+    assert!(delays.iter().all(|&x| x == 4 || x == 5), "{delays:?}");
+    // Over any stretch the total stays within one tick of the truth.
+    let d = FrameDelays::new(30.0, 100).unwrap();
+    let total: u64 = (0..90).map(|i| d.delay(i)).sum();
+    assert_eq!(total, 300);
+    let d = FrameDelays::new(23.976, 1000).unwrap();
+    let total: u64 = (0..1000).map(|i| d.delay(i)).sum();
+    assert!((total as f64 - 1000.0 * 1000.0 / 23.976).abs() <= 0.5 + 1e-9);
+    assert!(FrameDelays::new(0.0, 100).is_err());
+    assert!(FrameDelays::new(f32::NAN, 100).is_err());
+}
+
+#[test]
+fn gif_round_trips_frames_delays_size_and_colours() {
+    let (w, h) = (64, 40);
+    let frames: Vec<Pixmap> = (0..10).map(|i| frame(i, w, h)).collect();
+    let options = GifOptions {
+        sample_frames: 4,
+        ..GifOptions::default()
+    };
+    let mut gif_out = GifWriter::new(Vec::new(), w, h, 24.0, options).unwrap();
+    for f in &frames {
+        gif_out.push(f).unwrap();
+    }
+    assert_eq!(gif_out.frames(), 10);
+    let bytes = gif_out.finish().unwrap();
+
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut dec = opts.read_info(&bytes[..]).unwrap();
+    assert_eq!((dec.width(), dec.height()), (w as u16, h as u16));
+    assert_eq!(dec.repeat(), gif::Repeat::Infinite);
+    let palette_len = dec.global_palette().unwrap().len() / 3;
+    assert!(palette_len <= 256);
+    let mut delays = Vec::new();
+    let mut i = 0;
+    while let Some(f) = dec.read_next_frame().unwrap() {
+        assert!(f.palette.is_none(), "frame {i} has a local palette");
+        delays.push(f.delay);
+        let got: Vec<[u8; 3]> = f.buffer.chunks_exact(4).map(|c| [c[0], c[1], c[2]]).collect();
+        let (worst, mean) = max_err(&got, &rgb_of(&frames[i]));
+        assert!(worst <= 24 && mean < 1.0, "frame {i}: worst {worst}, mean {mean}");
+        i += 1;
+    }
+    assert_eq!(i, 10);
+    assert_eq!(delays, vec![4, 4, 5, 4, 4, 4, 4, 4, 5, 4]);
+}
+
+#[test]
+fn the_flat_colours_survive_exactly_or_nearly() {
+    let f = frame(0, 50, 30);
+    let mut out = GifWriter::new(Vec::new(), 50, 30, 12.0, GifOptions::default()).unwrap();
+    out.push(&f).unwrap();
+    let bytes = out.finish().unwrap();
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut dec = opts.read_info(&bytes[..]).unwrap();
+    let got = dec.read_next_frame().unwrap().unwrap();
+    // The corner is background, the bottom row is the bar.
+    let px = |x: usize, y: usize| &got.buffer[(y * 50 + x) * 4..(y * 50 + x) * 4 + 3];
+    for (c, want) in [(px(49, 0), [0xf6, 0xf1, 0xe7]), (px(25, 29), [0x2f, 0x4b, 0x8f])] {
+        for ch in 0..3 {
+            assert!(c[ch].abs_diff(want[ch]) <= 3, "{c:?} vs {want:?}");
+        }
+    }
+    assert_eq!(got.delay, 8);
+}
+
+#[test]
+fn a_caller_palette_is_used_as_given() {
+    let palette = Palette::new(vec![[0, 0, 0], [255, 255, 255]]).unwrap();
+    let mut out = GifWriter::with_palette(Vec::new(), 8, 8, 10.0, palette.clone()).unwrap();
+    assert_eq!(out.palette(), Some(&palette));
+    let mut p = Pixmap::new(8, 8).unwrap();
+    p.fill(Color::from_rgba8(200, 200, 200, 255));
+    out.push(&p).unwrap();
+    let bytes = out.finish().unwrap();
+    let mut dec = gif::DecodeOptions::new().read_info(&bytes[..]).unwrap();
+    assert_eq!(&dec.global_palette().unwrap()[..6], &[0, 0, 0, 255, 255, 255]);
+    let f = dec.read_next_frame().unwrap().unwrap();
+    assert!(f.buffer.iter().all(|&i| i == 1));
+}
+
+#[test]
+fn gif_rejects_bad_sizes_frames_and_rates() {
+    assert!(matches!(
+        GifWriter::new(Vec::new(), 0, 5, 24.0, GifOptions::default()),
+        Err(FigureError::BadSize { .. })
+    ));
+    assert!(matches!(
+        GifWriter::new(Vec::new(), 70000, 5, 24.0, GifOptions::default()),
+        Err(FigureError::BadSize { .. })
+    ));
+    assert!(matches!(
+        GifWriter::new(Vec::new(), 5, 5, 60.0, GifOptions::default()),
+        Err(FigureError::BadFps(_))
+    ));
+    let mut g = GifWriter::new(Vec::new(), 5, 5, 24.0, GifOptions::default()).unwrap();
+    assert!(matches!(
+        g.push(&Pixmap::new(6, 5).unwrap()),
+        Err(FigureError::WrongCellSize { .. })
+    ));
+    assert!(matches!(g.finish(), Err(FigureError::Empty(_))));
+}
+
+#[test]
+fn transparent_pixels_show_the_matte() {
+    let mut rgb = Vec::new();
+    let mut p = Pixmap::new(2, 1).unwrap();
+    p.pixels_mut()[1] = tiny_skia::PremultipliedColorU8::from_rgba(100, 0, 0, 128).unwrap();
+    composite_rgb(&p, [10, 20, 30], &mut rgb);
+    assert_eq!(&rgb[..3], &[10, 20, 30]);
+    // 100 + 127/255 * (10, 20, 30).
+    assert_eq!(&rgb[3..], &[105, 10, 15]);
+}
+
+#[test]
+fn apng_round_trips_losslessly_with_its_delays() {
+    let (w, h) = (48, 32);
+    let frames: Vec<Pixmap> = (0..5).map(|i| frame(i, w, h)).collect();
+    let mut bytes = Vec::new();
+    let mut out = ApngWriter::new(&mut bytes, w, h, 24.0, 5).unwrap();
+    for f in &frames {
+        out.push(f).unwrap();
+    }
+    out.finish().unwrap();
+
+    let mut reader = png::Decoder::new(std::io::Cursor::new(&bytes))
+        .read_info()
+        .unwrap();
+    let actl = reader.info().animation_control.unwrap();
+    assert_eq!((actl.num_frames, actl.num_plays), (5, 0));
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    for (i, f) in frames.iter().enumerate() {
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!((info.width, info.height), (w, h));
+        let fc = reader.info().frame_control.unwrap();
+        assert_eq!((fc.delay_num, fc.delay_den), (1, 24), "frame {i}");
+        let want: Vec<u8> = f
+            .pixels()
+            .iter()
+            .flat_map(|p| {
+                let c = p.demultiply();
+                [c.red(), c.green(), c.blue(), c.alpha()]
+            })
+            .collect();
+        assert!(buf[..want.len()] == want[..], "frame {i} differs");
+    }
+}
+
+#[test]
+fn apng_with_a_fractional_rate_counts_milliseconds() {
+    let mut bytes = Vec::new();
+    let mut out = ApngWriter::new(&mut bytes, 4, 4, 12.5, 3).unwrap();
+    let f = frame(0, 4, 4);
+    for _ in 0..3 {
+        out.push(&f).unwrap();
+    }
+    out.finish().unwrap();
+    let mut reader = png::Decoder::new(std::io::Cursor::new(&bytes))
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    for _ in 0..3 {
+        reader.next_frame(&mut buf).unwrap();
+        let fc = reader.info().frame_control.unwrap();
+        assert_eq!((fc.delay_num, fc.delay_den), (80, 1000));
+    }
+}
+
+#[test]
+fn apng_counts_its_frames() {
+    let f = frame(0, 4, 4);
+    let mut out = ApngWriter::new(Vec::new(), 4, 4, 24.0, 2).unwrap();
+    out.push(&f).unwrap();
+    assert!(matches!(
+        out.finish(),
+        Err(FigureError::FrameCount { declared: 2, got: 1 })
+    ));
+    let mut out = ApngWriter::new(Vec::new(), 4, 4, 24.0, 1).unwrap();
+    out.push(&f).unwrap();
+    assert!(matches!(out.push(&f), Err(FigureError::FrameCount { .. })));
+    assert!(ApngWriter::new(Vec::new(), 4, 4, 24.0, 0).is_err());
+    assert!(ApngWriter::new(Vec::new(), 4, 4, -1.0, 3).is_err());
+}
