@@ -1,6 +1,7 @@
 //! Integration tests: one binary, one module per area.
 
 mod bend_vectors;
+mod curves_cli;
 mod format_doc;
 mod line_of_action;
 mod properties;
