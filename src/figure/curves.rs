@@ -170,6 +170,7 @@ pub fn curve_name(curve: Curve) -> &'static str {
         Curve::Paper => "paper",
         Curve::Sin2 => "sin2",
         Curve::Smoothstep => "smoothstep",
+        Curve::Table(_) => "table",
     }
 }
 

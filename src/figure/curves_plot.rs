@@ -44,6 +44,7 @@ fn colours(curve: Curve, several: bool) -> (RGBColor, RGBColor) {
         Curve::Paper => RGBColor(0xc8, 0x3c, 0x30),
         Curve::Sin2 => RGBColor(0x2f, 0x4b, 0x8f),
         Curve::Smoothstep => RGBColor(0x3a, 0x7d, 0x44),
+        Curve::Table(_) => RGBColor(0x8a, 0x4f, 0x9e),
     };
     // With one curve the standard is dark ink, as in the paper; with several it takes the
     // curve's colour so that each pair reads together.
@@ -229,6 +230,7 @@ fn curve_label(curve: Curve) -> &'static str {
         Curve::Paper => "paper: (1 \u{2212} cos 4\u{3b3}) / 2",
         Curve::Sin2 => "sin2: |sin 2\u{3b3}|",
         Curve::Smoothstep => "smoothstep",
+        Curve::Table(_) => "table",
     }
 }
 
