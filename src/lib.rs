@@ -66,6 +66,8 @@
 //! - Only pairs hyperextend: a bone and its parent, never three bones as one.
 //! - Without the `render` feature, stroke path data is kept as text and not parsed.
 
+#![forbid(unsafe_code)]
+
 pub mod anim;
 pub mod bend;
 pub mod error;
@@ -73,6 +75,7 @@ pub mod format;
 #[cfg(feature = "render")]
 pub mod geom;
 pub mod load;
+pub mod realtime;
 pub mod rig2d;
 pub mod solve;
 
@@ -80,5 +83,6 @@ pub use anim::{BonePose, Pose, sample, sample_into};
 pub use bend::{BendKind, BendParams, BendSolution, BoneArc, BoneMotion, Curve};
 pub use error::{Issue, LimitExceeded, Problem, RigError};
 pub use load::Limits;
+pub use realtime::{RealtimeBender, RealtimeOptions, RealtimeSmoothing};
 pub use rig2d::{BoneId, ClipId, MotionSpace, Rig, Smoothing};
 pub use solve::{BendStats, BoneDeform, BoneFrame, ClipBends, SolveOptions};

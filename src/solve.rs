@@ -55,6 +55,17 @@ fn motion_origin(pose: &Pose, space: MotionSpace) -> Vec2 {
     }
 }
 
+/// Moves `pose` into `space`: unchanged in world space, the root's start subtracted in root space.
+pub(crate) fn into_motion_space(pose: &mut Pose, space: MotionSpace) {
+    let o = motion_origin(pose, space);
+    if o != Vec2::ZERO {
+        for b in &mut pose.bones {
+            b.start -= o;
+            b.end -= o;
+        }
+    }
+}
+
 /// The hinge partner of a bendable bone: its bendable parent, when the bone has a hinge limit.
 fn hinge_parent(rig: &Rig, bone: BoneId) -> Option<(BoneId, f32)> {
     let limit = rig.bone(bone).bend()?.hinge_limit?;
@@ -63,18 +74,148 @@ fn hinge_parent(rig: &Rig, bone: BoneId) -> Option<(BoneId, f32)> {
     Some((parent, limit))
 }
 
+/// Whether the hinge at `bone`'s start, between `parent` and `bone`, is at or past `limit`.
+fn pair_is_hyperextended(pose: &Pose, parent: BoneId, bone: BoneId, limit: f32, tolerance: f32) -> bool {
+    let interior = bend::interior_angle(
+        pose.bone(parent).start,
+        pose.bone(bone).start,
+        pose.bone(bone).end,
+    );
+    bend::is_hyperextended(interior, limit, tolerance)
+}
+
 /// Whether a bone with a hinge limit is at or past it in `pose`.
 #[must_use]
 pub fn hinge_is_hyperextended(rig: &Rig, pose: &Pose, bone: BoneId) -> bool {
     let Some((parent, limit)) = hinge_parent(rig, bone) else {
         return false;
     };
-    let interior = bend::interior_angle(
-        pose.bone(parent).start,
-        pose.bone(bone).start,
-        pose.bone(bone).end,
-    );
-    bend::is_hyperextended(interior, limit, rig.global_bend().hinge_tolerance)
+    pair_is_hyperextended(pose, parent, bone, limit, rig.global_bend().hinge_tolerance)
+}
+
+/// What the solve of one frame needs of one bendable bone, read from the rig once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct BoneSetup {
+    bone: BoneId,
+    /// The bone's parameters; `fps` is set on each frame.
+    params: BendParams,
+    child: Option<BoneId>,
+    /// The hinge partner and its limit, and the partner's column.
+    hinge: Option<(BoneId, f32, Option<usize>)>,
+}
+
+/// The bends of every bendable bone on one frame, from the pose of that frame and of the other
+/// sampled frame: the frame rule of [`ClipBends::solve`] and of
+/// [`RealtimeBender`](crate::realtime::RealtimeBender), kept in one place.
+///
+/// Holds no reference to the rig, so a real-time user can keep it per character.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct FrameSolver {
+    bones: Vec<BoneId>,
+    column: Vec<Option<usize>>,
+    setups: Vec<BoneSetup>,
+    hinge_tolerance: f32,
+}
+
+impl FrameSolver {
+    /// Reads the bendable bones of `rig`, with `b_max` and `v_max` replaced where given.
+    pub(crate) fn new(rig: &Rig, b_max: Option<f32>, v_max: Option<f32>, curve: Curve) -> FrameSolver {
+        let bones: Vec<BoneId> = rig.bendable_bones().collect();
+        let mut column = vec![None; rig.bones().len()];
+        for (k, b) in bones.iter().enumerate() {
+            column[b.index()] = Some(k);
+        }
+        let setups = bones
+            .iter()
+            .map(|&b| {
+                let settings = rig.bone(b).bend().expect("bendable");
+                BoneSetup {
+                    bone: b,
+                    params: BendParams {
+                        b_max: b_max.unwrap_or(settings.b_max),
+                        v_max: v_max.unwrap_or(settings.v_max),
+                        alpha: settings.alpha,
+                        child_bias: settings.child_bias,
+                        front: settings.front,
+                        fps: rig.fps(),
+                        curve,
+                    },
+                    child: settings.child,
+                    hinge: hinge_parent(rig, b).map(|(p, limit)| (p, limit, column[p.index()])),
+                }
+            })
+            .collect();
+        FrameSolver {
+            bones,
+            column,
+            setups,
+            hinge_tolerance: rig.global_bend().hinge_tolerance,
+        }
+    }
+
+    /// The bendable bones, parents first: the order of the cells of [`FrameSolver::solve_frame`].
+    pub(crate) fn bones(&self) -> &[BoneId] {
+        &self.bones
+    }
+
+    /// Which cell holds a bone, indexed by bone (`None` for a bone that does not bend).
+    pub(crate) fn column(&self) -> &[Option<usize>] {
+        &self.column
+    }
+
+    /// Solves one frame into `out` (one cell per bendable bone, in [`FrameSolver::bones`] order).
+    ///
+    /// `other` is the pose of the other sampled frame and whether it comes after `now` (a
+    /// forward difference); `None` leaves every bone still. `fps` turns one frame's motion into
+    /// a speed. Both poses must already be in the chosen motion space. A hyperextended pair is
+    /// solved as one bone from the parent's start, and its cell replaces the parent's own.
+    pub(crate) fn solve_frame(
+        &self,
+        now: &Pose,
+        other: Option<(&Pose, bool)>,
+        fps: f32,
+        out: &mut [BoneFrame],
+    ) {
+        assert_eq!(
+            out.len(),
+            self.setups.len(),
+            "solve_frame: one cell per bendable bone"
+        );
+        for (k, setup) in self.setups.iter().enumerate() {
+            let b = setup.bone;
+            let hyper = setup
+                .hinge
+                .filter(|&(p, limit, _)| pair_is_hyperextended(now, p, b, limit, self.hinge_tolerance));
+            let start = hyper.map_or(now.bone(b).start, |(p, _, _)| now.bone(p).start);
+            let end = now.bone(b).end;
+            let solution = match other {
+                None => BendSolution::STILL,
+                Some((o, forward)) => {
+                    let moved = o.bone(b).end;
+                    // The solve reads motion as j2_next - j2: a backward difference is
+                    // handed over as the same step taken forward from j2.
+                    let j2_next = if forward { moved } else { end + (end - moved) };
+                    let motion = BoneMotion {
+                        j1: start,
+                        j2: end,
+                        j2_next,
+                        j3: setup.child.map(|c| now.bone(c).end),
+                    };
+                    bend::solve(&motion, &BendParams { fps, ..setup.params })
+                }
+            };
+            let cell = BoneFrame {
+                solution,
+                bend: solution.bend,
+                hyperextended: hyper.is_some(),
+            };
+            out[k] = cell;
+            // Parents come first, so the pair's bend replaces the parent's own.
+            if let Some((_, _, Some(pk))) = hyper {
+                out[pk] = cell;
+            }
+        }
+    }
 }
 
 impl ClipBends {
@@ -84,24 +225,16 @@ impl ClipBends {
         let c = rig.clip(clip);
         let frames = c.frames() as usize;
         let looping = c.looping();
-        let bones: Vec<BoneId> = rig.bendable_bones().collect();
-        let mut column = vec![None; rig.bones().len()];
-        for (k, b) in bones.iter().enumerate() {
-            column[b.index()] = Some(k);
-        }
-        let nb = bones.len();
         let space = options.motion_space.unwrap_or(rig.global_bend().motion_space);
         let curve = options.curve.unwrap_or(rig.global_bend().curve);
+        let solver = FrameSolver::new(rig, options.b_max, options.v_max, curve);
+        let nb = solver.bones().len();
 
         // Poses for frames -1 ..= frames, in the chosen motion space.
         let poses: Vec<Pose> = (-1..=frames as i64)
             .map(|t| {
                 let mut p = anim::sample(rig, Some(clip), t as f32);
-                let o = motion_origin(&p, space);
-                for b in &mut p.bones {
-                    b.start -= o;
-                    b.end -= o;
-                }
+                into_motion_space(&mut p, space);
                 p
             })
             .collect();
@@ -116,7 +249,6 @@ impl ClipBends {
             frames * nb
         ];
         for t in 0..frames as i64 {
-            let now = pose_at(t);
             // The other sampled frame, and whether it comes after (forward difference).
             let other = if options.causal {
                 (looping || t > 0).then(|| (pose_at(t - 1), false))
@@ -127,49 +259,8 @@ impl ClipBends {
             } else {
                 None
             };
-            for (k, &b) in bones.iter().enumerate() {
-                let settings = rig.bone(b).bend().expect("bendable");
-                let params = BendParams {
-                    b_max: options.b_max.unwrap_or(settings.b_max),
-                    v_max: options.v_max.unwrap_or(settings.v_max),
-                    alpha: settings.alpha,
-                    child_bias: settings.child_bias,
-                    front: settings.front,
-                    fps: rig.fps(),
-                    curve,
-                };
-                let hyper = hinge_parent(rig, b).filter(|_| hinge_is_hyperextended(rig, now, b));
-                let start = hyper.map_or(now.bone(b).start, |(p, _)| now.bone(p).start);
-                let end = now.bone(b).end;
-                let solution = match other {
-                    None => BendSolution::STILL,
-                    Some((o, forward)) => {
-                        let moved = o.bone(b).end;
-                        // The solve reads motion as j2_next - j2: a backward difference is
-                        // handed over as the same step taken forward from j2.
-                        let j2_next = if forward { moved } else { end + (end - moved) };
-                        let motion = BoneMotion {
-                            j1: start,
-                            j2: end,
-                            j2_next,
-                            j3: settings.child.map(|c| now.bone(c).end),
-                        };
-                        bend::solve(&motion, &params)
-                    }
-                };
-                let cell = BoneFrame {
-                    solution,
-                    bend: solution.bend,
-                    hyperextended: hyper.is_some(),
-                };
-                data[t as usize * nb + k] = cell;
-                // Parents come first, so the pair's bend replaces the parent's own.
-                if let Some((p, _)) = hyper
-                    && let Some(pk) = column[p.index()]
-                {
-                    data[t as usize * nb + pk] = cell;
-                }
-            }
+            let row = t as usize * nb;
+            solver.solve_frame(pose_at(t), other, rig.fps(), &mut data[row..row + nb]);
         }
 
         if options.straight {
@@ -189,6 +280,7 @@ impl ClipBends {
                 data[t * nb + k].bend = smoothed[t];
             }
         }
+        let bones = solver.bones().to_vec();
         if !options.straight {
             for (k, &b) in bones.iter().enumerate() {
                 let o = c.bend_override(b);
@@ -205,7 +297,7 @@ impl ClipBends {
             clip,
             frames,
             bones,
-            column,
+            column: solver.column().to_vec(),
             data,
         }
     }

@@ -2,4 +2,5 @@
 
 mod bend_vectors;
 mod properties;
+mod realtime;
 mod support;

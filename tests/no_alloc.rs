@@ -1,0 +1,116 @@
+//! The real-time bender allocates nothing per tick after warm-up.
+//!
+//! A global allocator is per binary, so this is a test binary of its own. It counts the
+//! allocations made on the test's own thread while counting is switched on.
+
+#![allow(unsafe_code)]
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use glam::Vec2;
+use toonbend::{MotionSpace, Pose, RealtimeBender, RealtimeOptions, RealtimeSmoothing, Rig, sample_into};
+
+struct Counting;
+
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    static COUNT: Cell<usize> = const { Cell::new(0) };
+}
+
+fn note() {
+    // `try_with`: the allocator may run while thread locals are torn down.
+    if COUNTING.try_with(Cell::get).unwrap_or(false) {
+        let _ = COUNT.try_with(|c| c.set(c.get() + 1));
+    }
+}
+
+// SAFETY: every call is passed on to the system allocator unchanged.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        note();
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        note();
+        unsafe { System.alloc_zeroed(layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        note();
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// Allocations made by `f` on this thread.
+fn allocations(f: impl FnOnce()) -> usize {
+    COUNT.with(|c| c.set(0));
+    COUNTING.with(|c| c.set(true));
+    f();
+    COUNTING.with(|c| c.set(false));
+    COUNT.with(Cell::get)
+}
+
+#[test]
+fn ticks_after_the_first_allocate_nothing() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/rigs/legs.json");
+    let rig = Rig::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let clip = rig.clip_id("walk");
+    // The counter sees an allocation when there is one.
+    assert!(allocations(|| drop(std::hint::black_box(vec![1u8; 64]))) > 0);
+
+    let smoothings = [
+        RealtimeSmoothing::None,
+        RealtimeSmoothing::Spring { half_life: 0.04 },
+        RealtimeSmoothing::PaperDelayed,
+    ];
+    for smoothing in smoothings {
+        for space in [MotionSpace::World, MotionSpace::Root] {
+            let options = RealtimeOptions {
+                smoothing,
+                motion_space: Some(space),
+                ..RealtimeOptions::default()
+            };
+            let mut bender = RealtimeBender::new(&rig, options);
+            let mut pose = Pose::default();
+            let mut joints: Vec<[Vec2; 2]> = Vec::new();
+            let thigh = rig.bone_id("thigh").unwrap();
+            let (mut time, mut checksum) = (0.0f32, 0.0f32);
+            let mut tick =
+                |bender: &mut RealtimeBender, pose: &mut Pose, joints: &mut Vec<[Vec2; 2]>, i: u32| {
+                    // A jittered step, as a game's frame times are.
+                    let dt = (1.0 + 0.5 * ((i * 7919 % 13) as f32 / 13.0 - 0.5)) / 60.0;
+                    time += dt;
+                    sample_into(&rig, clip, time * rig.fps(), pose);
+                    if i.is_multiple_of(2) {
+                        bender.update(pose, dt);
+                    } else {
+                        joints.clear();
+                        joints.extend(pose.bones.iter().map(|b| [b.start, b.end]));
+                        bender.update_joints(joints, dt);
+                    }
+                    let middle = bender.deformers(&rig)[thigh.index()].map(Vec2::new(22.5, 0.0));
+                    std::hint::black_box(middle);
+                    checksum += bender.bend(thigh).abs();
+                };
+            // Warm-up: the first tick of each kind sizes the caller's own buffers.
+            tick(&mut bender, &mut pose, &mut joints, 0);
+            tick(&mut bender, &mut pose, &mut joints, 1);
+            let n = allocations(|| {
+                for i in 2..2000 {
+                    tick(&mut bender, &mut pose, &mut joints, i);
+                }
+            });
+            assert_eq!(
+                n, 0,
+                "{smoothing:?} in {space:?}: {n} allocations over 1998 ticks"
+            );
+            assert!(checksum > 1.0, "the ticks bent the thigh ({checksum})");
+        }
+    }
+}
