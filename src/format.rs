@@ -1,10 +1,11 @@
 //! The `toonbend/1` JSON file form: plain serde structs, read once and turned into a
-//! validated [`Rig`](crate::rig2d::Rig). Nothing outside the loader sees these types.
+//! validated [`Rig`](crate::rig2d::Rig), and written by importers (see [`crate::bvh`]).
+//! Only the loader and the writers see these types.
 //!
 //! Field names and meanings are documented in `docs/format.md`; the JSON Schema in
 //! `schema/toonbend-1.schema.json` is generated from these structs.
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::marker::PhantomData;
 
@@ -12,14 +13,14 @@ use std::marker::PhantomData;
 pub const KNOWN_FORMATS: &[&str] = &["toonbend/1"];
 
 /// The whole file.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct RigFile {
     /// Must be `"toonbend/1"`.
     pub format: String,
     /// A name for the character (optional).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// Frames per second of every clip.
     pub fps: f32,
@@ -32,18 +33,18 @@ pub struct RigFile {
     /// Bones in parents-first order.
     pub bones: Vec<BoneFile>,
     /// The art: strokes attached to one bone or to a chain of bones.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub strokes: Vec<StrokeFile>,
     /// Animations by name; the first is the default clip.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "OrderedMap::is_empty")]
     pub clips: OrderedMap<ClipFile>,
     /// Limits a file may raise for itself (see `docs/format.md`, "Limits").
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub limits: Option<LimitsFile>,
 }
 
 /// The rig's y-axis direction.
-#[derive(Debug, Default, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Default, Deserialize, Serialize, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum YAxisFile {
@@ -55,7 +56,7 @@ pub enum YAxisFile {
 }
 
 /// Smoothing of the bends over a clip's frames.
-#[derive(Debug, Default, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Default, Deserialize, Serialize, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum SmoothingFile {
@@ -71,7 +72,7 @@ pub enum SmoothingFile {
 }
 
 /// Where motion is measured.
-#[derive(Debug, Default, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Default, Deserialize, Serialize, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum MotionSpaceFile {
@@ -83,7 +84,7 @@ pub enum MotionSpaceFile {
 }
 
 /// Global bend settings.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields, default)]
 pub struct GlobalBendFile {
@@ -115,57 +116,61 @@ impl Default for GlobalBendFile {
 }
 
 /// One bone of the setup pose.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct BoneFile {
     /// A unique name.
     pub name: String,
     /// The parent bone's name; it must come earlier in `bones`. Absent for a root.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub parent: Option<String>,
     /// Offset of the bone's start along the parent's axis (or world x for a root).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_zero")]
     pub x: f32,
     /// Offset of the bone's start across the parent's axis (or world y for a root).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_zero")]
     pub y: f32,
     /// Rotation relative to the parent, in degrees (counter-clockwise when y is up).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_zero")]
     pub rotation: f32,
     /// Length, greater than zero.
     pub length: f32,
     /// Present on bones that bend.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bend: Option<BoneBendFile>,
 }
 
 /// The bend settings of one bendable bone.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct BoneBendFile {
     /// `1` or `-1`: the side of the bone that is its front (`front * perp(axis)`).
     pub front: i32,
     /// The child bone whose end is `j3` (for instance the foot, for the shin).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub child: Option<String>,
     /// `1` (favours concave, as ankle and elbow) or `-1` (favours convex, as the knee). Default 1.
     #[serde(default = "one")]
     pub child_bias: i32,
     /// The child threshold in degrees; the global `alpha_deg` when absent.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub alpha_deg: Option<f32>,
     /// The largest bend in degrees; the global `b_max_deg` when absent.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub b_max_deg: Option<f32>,
     /// The full-bend speed; the global `v_max` when absent.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub v_max: Option<f32>,
     /// The hinge at this bone's start: its largest interior angle in degrees (180 = straight).
     /// At that limit the bone and its parent bend as one. Absent: never hyperextends.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hinge_limit_deg: Option<f32>,
+}
+
+fn is_zero(v: &f32) -> bool {
+    *v == 0.0
 }
 
 fn one() -> i32 {
@@ -173,7 +178,7 @@ fn one() -> i32 {
 }
 
 /// What a stroke draws.
-#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Deserialize, Serialize, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum StrokeKindFile {
@@ -186,7 +191,7 @@ pub enum StrokeKindFile {
 }
 
 /// A piece of art.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct StrokeFile {
@@ -200,13 +205,13 @@ pub struct StrokeFile {
     /// on a chain, x runs along the whole chain.
     pub path: String,
     /// Limb width at the start and end of the centreline; for `shape` and `line`, unused.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub width: Option<[f32; 2]>,
     /// Fill colour `#rrggbb` or `#rrggbbaa`; absent: not filled.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fill: Option<String>,
     /// Ink (outline) colour; absent: no outline.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ink: Option<String>,
     /// Ink width in rig units. Default 2.
     #[serde(default = "two")]
@@ -221,7 +226,7 @@ fn two() -> f32 {
 }
 
 /// One animation.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ClipFile {
@@ -231,47 +236,47 @@ pub struct ClipFile {
     #[serde(default, rename = "loop")]
     pub looping: bool,
     /// Per-bone timelines, by bone name.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "OrderedMap::is_empty")]
     pub timelines: OrderedMap<BoneTimelinesFile>,
     /// Per-bone keyed changes of the computed bend, by bone name.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "OrderedMap::is_empty")]
     pub overrides: OrderedMap<OverrideFile>,
 }
 
 /// The timelines of one bone.
-#[derive(Debug, Deserialize, Default)]
+#[derive(Debug, Deserialize, Serialize, Default)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct BoneTimelinesFile {
     /// Degrees added to the setup rotation.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub rotate: Vec<KeyFile<f32>>,
     /// `[x, y]` added to the setup offset.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub translate: Vec<KeyFile<[f32; 2]>>,
     /// Factor on the bone's length (and on its children's offsets along it).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stretch: Vec<KeyFile<f32>>,
 }
 
 /// The keyed manual control of one bone's bend (section 6): `replace`, then `scale`, then `add`.
-#[derive(Debug, Deserialize, Default)]
+#[derive(Debug, Deserialize, Serialize, Default)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct OverrideFile {
     /// Degrees added to the bend.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub add: Vec<KeyFile<f32>>,
     /// Factor on the bend.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub scale: Vec<KeyFile<f32>>,
     /// Degrees that replace the bend, between the first and last key only.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub replace: Vec<KeyFile<f32>>,
 }
 
 /// One key.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct KeyFile<T> {
@@ -281,7 +286,7 @@ pub struct KeyFile<T> {
     pub value: T,
     /// How the value moves to the next key: `"linear"` (default), `"stepped"`, or
     /// `[cx1, cy1, cx2, cy2]`, a cubic Bezier on normalized time and value as in Spine.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "CurveFile::is_linear")]
     pub curve: CurveFile,
 }
 
@@ -295,6 +300,24 @@ pub enum CurveFile {
     Stepped,
     /// Cubic Bezier `(0,0) (cx1,cy1) (cx2,cy2) (1,1)` on normalized time and value.
     Bezier([f32; 4]),
+}
+
+impl CurveFile {
+    /// Whether this is the default, `"linear"` (left out when a file is written).
+    #[must_use]
+    pub fn is_linear(&self) -> bool {
+        *self == CurveFile::Linear
+    }
+}
+
+impl Serialize for CurveFile {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            CurveFile::Linear => s.serialize_str("linear"),
+            CurveFile::Stepped => s.serialize_str("stepped"),
+            CurveFile::Bezier(c) => c.serialize(s),
+        }
+    }
 }
 
 impl<'de> Deserialize<'de> for CurveFile {
@@ -346,33 +369,53 @@ impl schemars::JsonSchema for CurveFile {
 }
 
 /// Limits a file may raise for itself; each absent field keeps the default.
-#[derive(Debug, Deserialize, Default)]
+#[derive(Debug, Deserialize, Serialize, Default)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct LimitsFile {
     /// Most bones.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_bones: Option<usize>,
     /// Most strokes.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_strokes: Option<usize>,
     /// Most keys over all timelines.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_keys: Option<usize>,
     /// Most frames in one clip.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_frames: Option<u32>,
     /// Most segments in one stroke's path.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_path_segments: Option<usize>,
     /// Deepest bone hierarchy.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_depth: Option<usize>,
 }
 
 /// A JSON object read in file order, refusing duplicate keys (serde_json keeps the last).
 #[derive(Debug)]
 pub struct OrderedMap<V>(pub Vec<(String, V)>);
+
+impl<V> OrderedMap<V> {
+    /// Whether the map has no entries (left out when a file is written).
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
+/// Written as a JSON object in its own order.
+impl<V: Serialize> Serialize for OrderedMap<V> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}
 
 impl<V> Default for OrderedMap<V> {
     fn default() -> Self {

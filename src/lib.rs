@@ -70,6 +70,7 @@
 
 pub mod anim;
 pub mod bend;
+pub mod bvh;
 pub mod error;
 pub mod format;
 #[cfg(feature = "render")]

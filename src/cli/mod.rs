@@ -1,6 +1,7 @@
 //! Subcommands of the `toonbend` binary, one module each, and what they share.
 
 mod common;
+mod import_bvh;
 mod inspect;
 
 use clap::{Parser, Subcommand};
@@ -27,6 +28,8 @@ enum Command {
     Validate(inspect::ValidateArgs),
     /// Print the bend of every bendable bone on every frame of a clip.
     Inspect(inspect::InspectArgs),
+    /// Import a BVH motion capture as a rig: projected onto a plane, limbs found by name.
+    ImportBvh(import_bvh::ImportBvhArgs),
 }
 
 /// Runs the parsed command line.
@@ -34,5 +37,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),
+        Command::ImportBvh(a) => import_bvh::import_bvh(&a),
     }
 }
