@@ -46,24 +46,57 @@
 //! - **Sign of a bend**: positive is convex, the bone's middle bulging toward its front;
 //!   negative is concave.
 //!
+//! ## In a game loop
+//!
+//! A game cannot see the next frame. [`RealtimeBender`] is kept per character and fed the pose
+//! of each tick with its own `dt`; it measures motion from the previous tick, smooths causally
+//! (a spring, or the paper's rule one tick late), and allocates nothing after the first tick.
+//!
+//! ```
+//! # let rig = toonbend::Rig::from_json(r#"{"format": "toonbend/1", "fps": 24,
+//! #   "bones": [{ "name": "hip", "length": 1 },
+//! #     { "name": "thigh", "parent": "hip", "rotation": -90, "length": 40, "bend": { "front": 1 } }]}"#)?;
+//! use toonbend::{RealtimeBender, RealtimeOptions, sample};
+//!
+//! let mut bender = RealtimeBender::new(&rig, RealtimeOptions::default());
+//! for tick in 0..3 {
+//!     let pose = sample(&rig, rig.default_clip(), tick as f32 * 0.4);
+//!     bender.update(&pose, 1.0 / 60.0);
+//! }
+//! for (bone, cell) in bender.bones().iter().zip(bender.output()) {
+//!     println!("{}: {:.1} degrees", rig.bone(*bone).name(), cell.bend.to_degrees());
+//! }
+//! assert_eq!(bender.bones().len(), 1);
+//! # Ok::<(), toonbend::RigError>(())
+//! ```
+//!
 //! ## Layers
 //! - [`bend`]: the math of one bone on one frame, the paper's smoothing, the arc. Depends on
 //!   `glam` alone.
-//! - [`rig2d`] (the validated model), [`format`] (its serde file form) and [`load`] (checks,
+//! - [`rig2d`] (the validated model), [`format`](mod@format) (its serde file form) and [`load`] (checks,
 //!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends).
+//! - [`realtime`]: the bends tick by tick, for engines.
+//! - [`bvh`]: motion capture read, projected onto a plane and written as a rig.
 //! - With the `render` feature: `geom` (stroke geometry) and `render` (tiny-skia).
 //!
 //! ## Features
 //! - `render` (default): stroke geometry, rasterizing, PNG/GIF encoding, figures.
-//! - `cli` (default): the `toonbend` binary.
+//! - `cli` (default): the `toonbend` binary; implies `render`.
 //! - `schema` (default): `schemars` derives, for the published JSON Schema.
 //!
-//! With `default-features = false` the crate is the rig model, the format and the bend math on
-//! `glam`, `serde`, `serde_json` and `thiserror`.
+//! With `default-features = false` the crate is the rig model, the format, the bend math, the
+//! real-time bender and the BVH import, on `glam`, `serde`, `serde_json`,
+//! `serde_path_to_error` and `thiserror` alone (`docs/embedding.md` shows how to check it):
+//!
+//! ```toml
+//! toonbend = { version = "0.1", default-features = false }
+//! ```
 //!
 //! ## Limitations
-//! - Planar rigs only; bones bend in the rig's plane.
+//! - Planar rigs only; bones bend in the rig's plane. A BVH capture is projected onto one
+//!   plane: motion across it is lost (foreshortened bones are stretched instead).
 //! - Only pairs hyperextend: a bone and its parent, never three bones as one.
+//! - The paper's smoothing looks one frame ahead: in real time it costs a tick of latency.
 //! - Without the `render` feature, stroke path data is kept as text and not parsed.
 
 #![forbid(unsafe_code)]
@@ -87,3 +120,8 @@ pub use load::Limits;
 pub use realtime::{RealtimeBender, RealtimeOptions, RealtimeSmoothing};
 pub use rig2d::{BoneId, ClipId, MotionSpace, Rig, Smoothing};
 pub use solve::{BendStats, BoneDeform, BoneFrame, ClipBends, SolveOptions};
+
+/// The code of `docs/embedding.md`, compiled as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/embedding.md")]
+pub struct EmbeddingDocs;

@@ -270,7 +270,7 @@ impl RealtimeBender {
 
     /// The bends of the last tick (of the one before it with [`RealtimeSmoothing::PaperDelayed`]).
     #[must_use]
-    pub fn frames(&self) -> &[BoneFrame] {
+    pub fn output(&self) -> &[BoneFrame] {
         &self.out
     }
 

@@ -538,7 +538,7 @@ pub struct BendStats {
     pub max_abs: f32,
     /// Frames whose bend has the opposite sign of the next frame's (wrapping on a loop).
     pub sign_flips: usize,
-    /// Largest |bend[t+1] - bend[t]|, radians (wrapping on a loop).
+    /// Largest `|bend[t+1] - bend[t]|`, radians (wrapping on a loop).
     pub max_jump: f32,
 }
 
