@@ -71,6 +71,7 @@ fn writes_a_rig_that_validates_and_never_overwrites_without_force() {
     assert!(String::from_utf8_lossy(&summary.stdout).contains("LeftKnee"));
     // No temporary file is left behind.
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -113,4 +114,5 @@ fn bad_input_exits_2_naming_the_file_and_line() {
     assert_eq!(missing.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&missing.stderr).contains("no/such.bvh: no such file"));
     assert!(!out.exists());
+    let _ = std::fs::remove_dir_all(&dir);
 }
