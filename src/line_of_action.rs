@@ -188,7 +188,12 @@ mod tests {
     #[test]
     fn fit_reproduces_points_on_a_cubic() {
         let truth = LineOfAction {
-            points: [Vec2::ZERO, Vec2::new(10.0, 30.0), Vec2::new(40.0, 30.0), Vec2::new(50.0, 0.0)],
+            points: [
+                Vec2::ZERO,
+                Vec2::new(10.0, 30.0),
+                Vec2::new(40.0, 30.0),
+                Vec2::new(50.0, 0.0),
+            ],
         };
         let pts: Vec<Vec2> = (0..=12).map(|i| truth.point(i as f32 / 12.0)).collect();
         let fit = fit_cubic(&pts);

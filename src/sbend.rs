@@ -69,7 +69,10 @@ impl CurveSpan {
     /// The parameter whose arc length is the fraction `f` of the whole.
     fn parameter(&self, f: f32) -> f32 {
         let target = f * self.lengths[LENGTH_SAMPLES];
-        let i = self.lengths.partition_point(|&l| l < target).clamp(1, LENGTH_SAMPLES);
+        let i = self
+            .lengths
+            .partition_point(|&l| l < target)
+            .clamp(1, LENGTH_SAMPLES);
         let (a, b) = (self.lengths[i - 1], self.lengths[i]);
         let within = if b > a { (target - a) / (b - a) } else { 0.0 };
         (i as f32 - 1.0 + within) / LENGTH_SAMPLES as f32
@@ -126,7 +129,10 @@ mod tests {
         let hip = Vec2::new(0.0, 100.0);
         let knee = Vec2::new(10.0, 60.0);
         let ankle = Vec2::new(0.0, 20.0);
-        (BoneArc::new(hip, knee, 1.0, k1), BoneArc::new(knee, ankle, 1.0, k2))
+        (
+            BoneArc::new(hip, knee, 1.0, k1),
+            BoneArc::new(knee, ankle, 1.0, k2),
+        )
     }
 
     #[test]

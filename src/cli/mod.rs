@@ -2,6 +2,7 @@
 
 mod common;
 mod curves;
+mod import_bvh;
 mod inspect;
 mod output;
 
@@ -31,6 +32,8 @@ enum Command {
     Inspect(inspect::InspectArgs),
     /// Plot the bend interpolation curve against the direction of motion (the paper's Figure 8).
     Curves(curves::CurvesArgs),
+    /// Import a BVH motion capture as a rig: projected onto a plane, limbs found by name.
+    ImportBvh(import_bvh::ImportBvhArgs),
 }
 
 /// Runs the parsed command line.
@@ -39,5 +42,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),
         Command::Curves(a) => curves::curves(&a),
+        Command::ImportBvh(a) => import_bvh::import_bvh(&a),
     }
 }

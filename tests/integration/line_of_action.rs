@@ -21,7 +21,13 @@ fn walker_line_of_action_runs_from_the_low_foot_to_the_head() {
             .map(|n| pose.bone(rig.bone_id(n).unwrap()).end)
             .min_by(|a, b| a.y.total_cmp(&b.y))
             .unwrap();
-        assert!(line.points[0].distance(lowest_foot) < 1e-3, "frame {frame} starts at the low foot");
-        assert!(line.points[3].distance(pose.bone(head).end) < 1e-3, "frame {frame} ends at the head");
+        assert!(
+            line.points[0].distance(lowest_foot) < 1e-3,
+            "frame {frame} starts at the low foot"
+        );
+        assert!(
+            line.points[3].distance(pose.bone(head).end) < 1e-3,
+            "frame {frame} ends at the head"
+        );
     }
 }

@@ -1,9 +1,12 @@
 //! Integration tests: one binary, one module per area.
 
 mod bend_vectors;
+mod bvh_import;
+mod cli_import_bvh;
 mod curves_cli;
 mod format_doc;
 mod line_of_action;
 mod properties;
+mod realtime;
 mod schema;
 mod support;
