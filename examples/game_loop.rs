@@ -17,7 +17,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let names: Vec<&str> = bender.bones().iter().map(|&b| rig.bone(b).name()).collect();
     println!(
         "tick  dt_ms  {}",
-        names.iter().map(|n| format!("{n:>10}")).collect::<String>()
+        names.iter().map(|n| format!("{n:>12}")).collect::<String>()
     );
 
     let (mut pose, mut time, mut seed) = (Pose::default(), 0.0f32, 12345u32);
@@ -30,7 +30,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let bends = bender.update(&pose, dt);
         let cells: String = bends
             .iter()
-            .map(|c| format!("{:>9.2}°", c.bend.to_degrees()))
+            .map(|c| format!("{:>11.2}°", c.bend.to_degrees()))
             .collect();
         println!("{tick:>4}  {:>5.2}  {cells}", dt * 1000.0);
     }
