@@ -129,15 +129,22 @@ pub fn evaluate<T: Lerp>(keys: &[Key<T>], frame: f32, frames: f32, looping: bool
         }
         return Some(last.value);
     }
-    // The last key with key.frame <= frame; keys are in increasing order.
-    let i = keys.partition_point(|k| k.frame <= frame) - 1;
-    let (a, b) = (&keys[i], &keys[i + 1]);
+    // The last key with key.frame <= frame; keys are in increasing order. A NaN frame fails
+    // both tests above and lands here with no such key: it takes the first key's value.
+    let i = keys.partition_point(|k| k.frame <= frame);
+    let (Some(a), Some(b)) = (i.checked_sub(1).and_then(|i| keys.get(i)), keys.get(i)) else {
+        return Some(first.value);
+    };
     Some(between(a, b.value, b.frame - a.frame, frame - a.frame))
 }
 
 /// Splits a frame into the cycle it is in and its place in that cycle.
 fn cycle_of(clip: &Clip, frame: f32) -> (f32, f32) {
     let n = clip.frames() as f32;
+    if !frame.is_finite() {
+        // No place in time: the clip's start, never a NaN pose.
+        return (0.0, 0.0);
+    }
     if clip.looping() && n > 0.0 {
         let cycle = (frame / n).floor();
         (cycle, frame - cycle * n)
@@ -155,10 +162,12 @@ pub fn sample_into(rig: &Rig, clip: Option<ClipId>, frame: f32, out: &mut Pose) 
     out.bones.clear();
     let clip = clip.map(|c| rig.clip(c));
     let (cycle, local) = clip.map_or((0.0, 0.0), |c| cycle_of(c, frame));
+    // The clip's animated bones, in bone order, walked beside the bones.
+    let mut animated = clip.map_or(&[][..], |c| c.animated()).iter().peekable();
     for (i, bone) in rig.bones().iter().enumerate() {
         let (mut rotation, mut offset, mut stretch) = (bone.rotation(), bone.offset(), 1.0);
-        if let Some(c) = clip {
-            let t = &c.timelines[i];
+        let timelines = animated.next_if(|(b, _)| b.index() == i).map(|(_, t)| t);
+        if let (Some(c), Some(t)) = (clip, timelines) {
             let (n, lp) = (c.frames() as f32, c.looping());
             if let Some(r) = evaluate(&t.rotate, local, n, lp) {
                 rotation += r;

@@ -14,6 +14,10 @@ pub const STILL_EPSILON: f32 = 1e-9;
 /// Below this |x| the series of `sin(x)/x` is used instead of the division.
 const SINC_SERIES_BELOW: f32 = 1e-2;
 
+/// The largest bend an arc draws, 340 degrees: at a full turn the circle through both joints
+/// would need an infinite radius. [`BoneArc::new`] clamps to it.
+pub const MAX_BEND: f32 = 340.0 * PI / 180.0;
+
 /// What a bend is, by the sign of its `raw` value (spec step 9).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum BendKind {
@@ -336,18 +340,27 @@ pub struct ArcFrame {
 impl BoneArc {
     /// The arc of central angle `bend` (radians, positive toward `front`) through `j1` and `j2`.
     ///
-    /// A zero-length bone maps everything to `j1`.
+    /// `bend` is clamped to [`MAX_BEND`] either way (a NaN bend draws straight). A zero-length
+    /// bone maps everything to `j1`.
     #[must_use]
     pub fn new(j1: Vec2, j2: Vec2, front: f32, bend: f32) -> BoneArc {
         let chord = j2 - j1;
         let length = chord.length();
-        let axis = if length > 0.0 { chord / length } else { Vec2::X };
+        let axis = if length > 0.0 && length.is_finite() {
+            chord / length
+        } else {
+            Vec2::X
+        };
         BoneArc {
             mid: (j1 + j2) * 0.5,
             axis,
             normal: front * perp(axis),
             length,
-            bend,
+            bend: if bend.is_nan() {
+                0.0
+            } else {
+                bend.clamp(-MAX_BEND, MAX_BEND)
+            },
         }
     }
 
@@ -410,10 +423,21 @@ impl BoneArc {
         let r_cos_gap = l * s * (1.0 - s) * half * sinc(s * half) * sinc((1.0 - s) * half) / sinc_half;
         let x_a = r_sin_psi + v * sin_psi;
         let x_n = r_cos_gap + v * cos_psi;
-        ArcFrame {
+        let bent = ArcFrame {
             point: self.mid + x_a * self.axis + x_n * self.normal,
             tangent: cos_psi * self.axis - sin_psi * self.normal,
             normal: sin_psi * self.axis + cos_psi * self.normal,
+        };
+        if bent.point.is_finite() && bent.tangent.is_finite() && bent.normal.is_finite() {
+            bent
+        } else {
+            // A point so far beyond a chord so short that `u / L` overflows: at that scale
+            // the arc cannot be told from its chord, so the point is carried straight.
+            ArcFrame {
+                point: self.mid + (u - 0.5 * l) * self.axis + v * self.normal,
+                tangent: self.axis,
+                normal: self.normal,
+            }
         }
     }
 }

@@ -1,4 +1,8 @@
 //! Typed errors of the rig loader: where in the file, and what was expected.
+//!
+//! Every message names a place (line and column, or a JSON path such as `bones[3].length`,
+//! with the bone's or stroke's name) and what would have been accepted there, so that a
+//! person can fix the file from the message alone. `docs/errors.md` lists them.
 
 use std::fmt;
 
@@ -11,7 +15,7 @@ pub enum RigError {
     Syntax {
         /// 1-based line.
         line: usize,
-        /// 1-based column.
+        /// 1-based column (in bytes).
         column: usize,
         /// What the JSON reader expected.
         message: String,
@@ -21,16 +25,20 @@ pub enum RigError {
     Shape {
         /// The JSON path of the faulty value, as `bones[3].length`.
         path: String,
-        /// What was expected there.
+        /// What was expected there (with the line and column).
         message: String,
     },
-    /// The file is well formed but says something impossible; every problem found is listed.
+    /// The file is well formed but says something impossible; the problems found are listed
+    /// (at most [`MAX_LISTED_ISSUES`], then a count of the rest).
     #[error("{}", list(.0))]
     Invalid(Vec<Issue>),
     /// A limit against runaway input was exceeded.
     #[error("{0}")]
     Limit(LimitExceeded),
 }
+
+/// How many semantic problems one error lists before it only counts the rest.
+pub const MAX_LISTED_ISSUES: usize = 20;
 
 fn at(path: &str) -> String {
     if path.is_empty() || path == "." {
@@ -51,18 +59,24 @@ fn list(issues: &[Issue]) -> String {
     s
 }
 
-/// One semantic problem: the JSON path, and the problem.
+/// One semantic problem: the JSON path, what it belongs to, and the problem.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Issue {
     /// The JSON path of the faulty value, as `bones[3].parent`.
     pub path: String,
+    /// What the path is inside, by name, when the path gives only an index: `bone "shin_l"`.
+    pub subject: Option<String>,
     /// What is wrong.
     pub problem: Problem,
 }
 
 impl fmt::Display for Issue {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}{}", at(&self.path), self.problem)
+        match (&self.subject, self.path.is_empty()) {
+            (Some(s), false) => write!(f, "{} ({s}): {}", self.path, self.problem),
+            (Some(s), true) => write!(f, "{s}: {}", self.problem),
+            (None, _) => write!(f, "{}{}", at(&self.path), self.problem),
+        }
     }
 }
 
@@ -71,15 +85,15 @@ impl fmt::Display for Issue {
 #[non_exhaustive]
 pub enum Problem {
     /// `format` is not a known version.
-    #[error("unknown format \"{found}\" (this version reads {known})")]
+    #[error("unknown format \"{found}\": this version reads {known}")]
     UnknownFormat {
         /// What the file says.
         found: String,
         /// The known versions.
         known: String,
     },
-    /// A number is NaN or infinite (or too large for 32 bits).
-    #[error("{what} must be a finite number, found {value}")]
+    /// A number is infinite (in JSON, a number too large for 32 bits, as `1e39`).
+    #[error("{what} must be a finite number, found {}", show_non_finite(*.value))]
     NotFinite {
         /// The field.
         what: &'static str,
@@ -87,7 +101,7 @@ pub enum Problem {
         value: f32,
     },
     /// A number is outside its range.
-    #[error("{what} must be {expected}, found {value}")]
+    #[error("{what} must be {expected}, found {}", show(*.value))]
     OutOfRange {
         /// The field.
         what: &'static str,
@@ -96,10 +110,10 @@ pub enum Problem {
         /// The value as read.
         value: f64,
     },
-    /// Two bones (or strokes, clips) share a name.
+    /// Two bones (or strokes) share a name.
     #[error("duplicate {what} name \"{name}\" (first at {first})")]
     DuplicateName {
-        /// `bone`, `stroke` or `clip`.
+        /// `bone` or `stroke`.
         what: &'static str,
         /// The name.
         name: String,
@@ -177,9 +191,9 @@ pub enum Problem {
         /// The clip's length.
         frames: u32,
     },
-    /// Keys not in increasing frame order, or two keys at one frame.
+    /// Keys not in increasing frame order.
     #[error(
-        "key at frame {frame} must come after the key at frame {previous} (keys in increasing frame order, one per frame)"
+        "key at frame {frame} comes after the key at frame {previous}: keys must be in increasing frame order"
     )]
     KeysOutOfOrder {
         /// The key's frame.
@@ -187,12 +201,49 @@ pub enum Problem {
         /// The previous key's frame.
         previous: f32,
     },
+    /// Two keys of one timeline at the same frame.
+    #[error("two keys at frame {frame}: a timeline has at most one key per frame")]
+    DuplicateKey {
+        /// The frame.
+        frame: f32,
+    },
+    /// A Bezier curve that cannot be used.
+    #[error("curve [cx1, cy1, cx2, cy2] {reason}")]
+    BadCurve {
+        /// What is wrong with it, naming the value.
+        reason: String,
+    },
     /// A clip with no frames.
-    #[error("a clip needs at least 1 frame")]
+    #[error("a clip needs at least 1 frame, found 0")]
     EmptyClip,
     /// The file has no bones.
-    #[error("a rig needs at least one bone")]
+    #[error("a rig needs at least one bone, found none")]
     NoBonesInRig,
+    /// More problems were found than one error lists.
+    #[error("... and {count} more problems")]
+    More {
+        /// How many were not listed.
+        count: usize,
+    },
+}
+
+/// A number as the file wrote it: values read as 32-bit floats print in their shortest form
+/// (1e12, not the 999999995904 its widening to 64 bits would print).
+fn show(value: f64) -> String {
+    let narrow = value as f32;
+    if f64::from(narrow) == value {
+        narrow.to_string()
+    } else {
+        value.to_string()
+    }
+}
+
+fn show_non_finite(value: f32) -> String {
+    if value.is_nan() {
+        "NaN".into()
+    } else {
+        format!("{value} (a number above 3.4e38 in size does not fit in 32 bits)")
+    }
 }
 
 fn hint(nearest: &Option<String>) -> String {
@@ -205,36 +256,82 @@ fn hint(nearest: &Option<String>) -> String {
 /// A limit was exceeded: which, its value, and how to raise it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LimitExceeded {
-    /// The limit's name, as in `limits` of the file and `docs/format.md`.
+    /// The limit's name, as a field of [`Limits`](crate::Limits) and of a file's `"limits"`.
     pub limit: &'static str,
     /// The limit in force.
     pub max: u64,
     /// What the input has (at least).
     pub found: u64,
-    /// Where, as a JSON path (may be empty).
+    /// Where, as a JSON path or a line and column (may be empty).
     pub path: String,
+    /// Whether the file's `"limits"` object may raise this limit.
+    pub file_may_raise: bool,
+}
+
+impl LimitExceeded {
+    /// What the limit counts, in words.
+    fn what(&self) -> &'static str {
+        match self.limit {
+            "max_file_bytes" => "bytes in the file",
+            "max_json_depth" => "levels of JSON nesting",
+            "max_bones" => "bones",
+            "max_strokes" => "strokes",
+            "max_clips" => "clips",
+            "max_keys" => "keys over all clips",
+            "max_frames" => "frames",
+            "max_bone_frames" => "frames x bones (the work of one clip's solve)",
+            "max_path_segments" => "path segments",
+            "max_depth" => "bones deep in the hierarchy",
+            _ => "items",
+        }
+    }
+
+    /// How to raise the limit, in words.
+    fn how_to_raise(&self) -> String {
+        match self.limit {
+            "max_file_bytes" => "raise it with --max-file-mb on the command line".into(),
+            "max_json_depth" => "a toonbend/1 file nests at most 8 levels deep".into(),
+            "max_bones" | "max_clips" if self.max >= u64::from(u16::MAX) => {
+                "65535 is the most this version supports (indices are 16-bit)".into()
+            }
+            _ if self.file_may_raise => {
+                format!("raise it with \"limits\": {{\"{}\": N}} in the file", self.limit)
+            }
+            _ => "this reader does not let a file raise its limits".into(),
+        }
+    }
 }
 
 impl fmt::Display for LimitExceeded {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{}{} is {} but the limit {} is {} (raise it with \"limits\": {{\"{}\": N}} in the file)",
+            "{}{} {}, above the limit {} = {}; {}",
             at(&self.path),
-            self.limit.trim_start_matches("max_"),
             self.found,
+            self.what(),
             self.limit,
             self.max,
-            self.limit
+            self.how_to_raise()
         )
     }
 }
 
+/// Names longer than this are not compared for a "did you mean" hint (the comparison is
+/// quadratic in the length).
+const NEAREST_MAX_LEN: usize = 64;
+
 /// The closest of `known` to `name` by edit distance, if it is close enough to be a typo.
 #[must_use]
 pub fn nearest<'a, I: IntoIterator<Item = &'a str>>(name: &str, known: I) -> Option<String> {
+    if name.len() > NEAREST_MAX_LEN {
+        return None;
+    }
     let mut best: Option<(usize, &str)> = None;
     for k in known {
+        if k.len() > NEAREST_MAX_LEN {
+            continue;
+        }
         let d = edit_distance(name, k);
         if best.is_none_or(|(bd, _)| d < bd) {
             best = Some((d, k));
@@ -244,23 +341,29 @@ pub fn nearest<'a, I: IntoIterator<Item = &'a str>>(name: &str, known: I) -> Opt
         .map(|(_, k)| k.to_string())
 }
 
+/// Edits (insert, delete, replace, or swap two neighbours) from `a` to `b`: a swapped pair
+/// of letters, the commonest typo, counts as one.
 fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let cur = row[j + 1];
-            row[j + 1] = if ca == *cb {
-                prev
-            } else {
-                1 + prev.min(cur).min(row[j])
-            };
-            prev = cur;
+    // Three rows of the optimal-string-alignment table: i-2, i-1, i.
+    let mut two_up: Vec<usize> = vec![0; b.len() + 1];
+    let mut up: Vec<usize> = (0..=b.len()).collect();
+    let mut row: Vec<usize> = vec![0; b.len() + 1];
+    for i in 1..=a.len() {
+        row[0] = i;
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut d = (up[j] + 1).min(row[j - 1] + 1).min(up[j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                d = d.min(two_up[j - 2] + 1);
+            }
+            row[j] = d;
         }
+        std::mem::swap(&mut two_up, &mut up);
+        std::mem::swap(&mut up, &mut row);
     }
-    row[b.len()]
+    up[b.len()]
 }
 
 #[cfg(test)]
@@ -271,5 +374,56 @@ mod tests {
     fn nearest_finds_a_typo_and_not_a_stranger() {
         assert_eq!(nearest("shinl", ["shin_l", "thigh_l"]), Some("shin_l".into()));
         assert_eq!(nearest("zzzzzz", ["shin_l", "thigh_l"]), None);
+    }
+
+    #[test]
+    fn a_swapped_pair_is_one_edit() {
+        assert_eq!(edit_distance("valeu", "value"), 1);
+        assert_eq!(edit_distance("wlak", "walk"), 1);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("abc", ""), 3);
+        assert_eq!(nearest("wlak", ["walk", "kick"]), Some("walk".into()));
+    }
+
+    #[test]
+    fn nearest_skips_names_too_long_to_compare() {
+        let long = "a".repeat(NEAREST_MAX_LEN + 1);
+        assert_eq!(nearest(&long, [long.as_str()]), None);
+        assert_eq!(nearest("ab", [long.as_str(), "abc"]), Some("abc".into()));
+    }
+
+    #[test]
+    fn an_issue_names_its_subject() {
+        let issue = Issue {
+            path: "bones[2].length".into(),
+            subject: Some("bone \"shin\"".into()),
+            problem: Problem::NoBones,
+        };
+        assert_eq!(
+            issue.to_string(),
+            "bones[2].length (bone \"shin\"): a stroke needs at least one bone"
+        );
+    }
+
+    #[test]
+    fn a_limit_says_how_to_raise_it() {
+        let mut e = LimitExceeded {
+            limit: "max_frames",
+            max: 10,
+            found: 11,
+            path: "clips.walk.frames".into(),
+            file_may_raise: true,
+        };
+        let s = e.to_string();
+        assert!(
+            s.starts_with("clips.walk.frames: 11 frames, above the limit max_frames = 10"),
+            "{s}"
+        );
+        assert!(s.contains("\"limits\": {\"max_frames\": N}"), "{s}");
+        e.file_may_raise = false;
+        assert!(e.to_string().contains("does not let a file raise"));
+        e.limit = "max_file_bytes";
+        assert!(e.to_string().contains("--max-file-mb"));
     }
 }

@@ -359,9 +359,15 @@ pub struct LimitsFile {
     /// Most keys over all timelines.
     #[serde(default)]
     pub max_keys: Option<usize>,
+    /// Most clips.
+    #[serde(default)]
+    pub max_clips: Option<usize>,
     /// Most frames in one clip.
     #[serde(default)]
     pub max_frames: Option<u32>,
+    /// Most frames x bones in one clip (the work of one solve).
+    #[serde(default)]
+    pub max_bone_frames: Option<u64>,
     /// Most segments in one stroke's path.
     #[serde(default)]
     pub max_path_segments: Option<usize>,
@@ -390,9 +396,13 @@ impl<'de, V: Deserialize<'de>> Deserialize<'de> for OrderedMap<V> {
             }
             fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
                 let mut out: Vec<(String, V)> = Vec::new();
+                // A set beside the list: a map of a million names is checked in linear time.
+                let mut seen = std::collections::HashSet::new();
                 while let Some(key) = map.next_key::<String>()? {
-                    if out.iter().any(|(k, _)| *k == key) {
-                        return Err(serde::de::Error::custom(format_args!("duplicate name \"{key}\"")));
+                    if !seen.insert(key.clone()) {
+                        return Err(serde::de::Error::custom(format_args!(
+                            "duplicate name \"{key}\" (each name appears once in an object)"
+                        )));
                     }
                     let value = map.next_value()?;
                     out.push((key, value));

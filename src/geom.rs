@@ -29,6 +29,16 @@ pub enum PathError {
 /// [`PathError::TooManySegments`] once more than `max_segments` are read.
 pub fn parse_path(data: &str, max_segments: usize) -> Result<BezPath, PathError> {
     use svgtypes::SimplePathSegment as S;
+    // svgtypes reports a missing moveto as "unexpected data"; say what is missing.
+    if let Some((offset, c)) = data.char_indices().find(|(_, c)| !c.is_ascii_whitespace())
+        && c != 'M'
+        && c != 'm'
+    {
+        return Err(PathError::Syntax {
+            offset,
+            message: format!("found '{c}', expected a moveto (M or m) first"),
+        });
+    }
     let mut path = BezPath::new();
     let mut count = 0usize;
     let mut open = false;
@@ -38,7 +48,8 @@ pub fn parse_path(data: &str, max_segments: usize) -> Result<BezPath, PathError>
         if count > max_segments {
             return Err(PathError::TooManySegments { found: count });
         }
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && x.abs() < 1e9);
+        let limit = f64::from(crate::load::ranges::MAX_COORD);
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && x.abs() <= limit);
         let ok = match segment {
             S::MoveTo { x, y } => {
                 path.move_to((x, y));
@@ -64,8 +75,11 @@ pub fn parse_path(data: &str, max_segments: usize) -> Result<BezPath, PathError>
         };
         if !ok {
             return Err(PathError::Syntax {
-                offset: 0,
-                message: "a coordinate is not finite or above 1e9 in magnitude".into(),
+                offset: large_number_at(data, limit).unwrap_or(0),
+                message: format!(
+                    "segment {count} reaches a coordinate beyond -1000000 to 1000000 \
+                     (relative moves add up)"
+                ),
             });
         }
     }
@@ -84,6 +98,38 @@ pub fn parse_path(data: &str, max_segments: usize) -> Result<BezPath, PathError>
     Ok(path)
 }
 
+/// The byte offset of the first number in `data` above `limit` in magnitude, if one is.
+fn large_number_at(data: &str, limit: f64) -> Option<usize> {
+    let bytes = data.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() {
+        let starts_number = bytes[i].is_ascii_digit() || matches!(bytes[i], b'-' | b'+' | b'.');
+        if !starts_number {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        i += 1;
+        while i < bytes.len() {
+            let b = bytes[i];
+            let exponent_sign = matches!(b, b'-' | b'+') && matches!(bytes[i - 1], b'e' | b'E');
+            if b.is_ascii_digit() || b == b'.' || b == b'e' || b == b'E' || exponent_sign {
+                i += 1;
+            } else {
+                break;
+            }
+        }
+        // Every byte of the token is ASCII, so the slice is on character boundaries.
+        if data[start..i]
+            .parse::<f64>()
+            .is_ok_and(|v| v.is_nan() || v.abs() > limit)
+        {
+            return Some(start);
+        }
+    }
+    None
+}
+
 fn syntax(data: &str, e: &svgtypes::Error) -> PathError {
     use svgtypes::Error as E;
     // svgtypes counts positions in characters from 1; report byte offsets from 0.
@@ -100,10 +146,19 @@ fn syntax(data: &str, e: &svgtypes::Error) -> PathError {
             .map_or(data.len(), |(i, _)| i),
         None => data.len(),
     };
-    let message = e.to_string();
-    let message = match message.rfind(" at position ") {
-        Some(i) => message[..i].to_string(),
-        None => message,
+    let message = match e {
+        E::UnexpectedData(_) => {
+            "unexpected data, expected a path command (M L H V C S Q T A Z, or lower case) or a number"
+                .to_string()
+        }
+        E::InvalidNumber(_) => "expected a number".to_string(),
+        _ => {
+            let m = e.to_string();
+            match m.rfind(" at position ") {
+                Some(i) => m[..i].to_string(),
+                None => m,
+            }
+        }
     };
     PathError::Syntax { offset, message }
 }
@@ -124,6 +179,22 @@ mod tests {
             Err(PathError::Syntax { offset, .. }) => assert_eq!(offset, 11),
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn places_a_coordinate_out_of_range() {
+        match parse_path("M0,0 L10,0 L2e7,5", 100) {
+            Err(PathError::Syntax { offset, message }) => {
+                assert_eq!(offset, 12);
+                assert!(message.contains("segment 3"), "{message}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // Small relative moves that add up past the range: the segment says where.
+        let far = format!("M0,0 {}", "l900000,0 ".repeat(3));
+        assert!(
+            matches!(parse_path(&far, 100), Err(PathError::Syntax { message, .. }) if message.contains("segment 3"))
+        );
     }
 
     #[test]

@@ -5,6 +5,7 @@
 mod cli;
 
 use clap::Parser;
+use std::io::Write as _;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -19,8 +20,15 @@ fn main() -> ExitCode {
     };
     match cli::run(args) {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that stopped reading (`toonbend inspect ... | head`) is not a failure.
+        Err(e) if cli::is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            // One line an error, each marked, so that a list of problems reads like a
+            // compiler's. A closed stderr has nobody to tell.
+            let mut stderr = std::io::stderr().lock();
+            for line in format!("{e:#}").lines() {
+                let _ = writeln!(stderr, "error: {line}");
+            }
             ExitCode::from(cli::exit_code(&e))
         }
     }

@@ -340,11 +340,26 @@ pub struct Clip {
     pub(crate) name: String,
     pub(crate) frames: u32,
     pub(crate) looping: bool,
-    /// Indexed by bone.
-    pub(crate) timelines: Vec<BoneTimelines>,
-    /// Indexed by bone.
-    pub(crate) overrides: Vec<BendOverride>,
+    /// The timelines of the bones the clip animates, sorted by bone; the others have none.
+    /// (Sparse, so that many clips of a large rig cost what their keys cost.)
+    pub(crate) timelines: Vec<(BoneId, BoneTimelines)>,
+    /// The overrides of the bones that have one, sorted by bone.
+    pub(crate) overrides: Vec<(BoneId, BendOverride)>,
 }
+
+/// The timelines of a bone a clip does not animate.
+static NO_TIMELINES: BoneTimelines = BoneTimelines {
+    rotate: Vec::new(),
+    translate: Vec::new(),
+    stretch: Vec::new(),
+};
+
+/// The override of a bone that has none.
+static NO_OVERRIDE: BendOverride = BendOverride {
+    add: Vec::new(),
+    scale: Vec::new(),
+    replace: Vec::new(),
+};
 
 impl Clip {
     /// The clip's name.
@@ -365,12 +380,23 @@ impl Clip {
     /// The timelines of one bone.
     #[must_use]
     pub fn timelines(&self, bone: BoneId) -> &BoneTimelines {
-        &self.timelines[bone.index()]
+        match self.timelines.binary_search_by_key(&bone, |(b, _)| *b) {
+            Ok(i) => &self.timelines[i].1,
+            Err(_) => &NO_TIMELINES,
+        }
+    }
+    /// The bones the clip animates with their timelines, in bone order.
+    #[must_use]
+    pub fn animated(&self) -> &[(BoneId, BoneTimelines)] {
+        &self.timelines
     }
     /// The bend override of one bone.
     #[must_use]
     pub fn bend_override(&self, bone: BoneId) -> &BendOverride {
-        &self.overrides[bone.index()]
+        match self.overrides.binary_search_by_key(&bone, |(b, _)| *b) {
+            Ok(i) => &self.overrides[i].1,
+            Err(_) => &NO_OVERRIDE,
+        }
     }
 }
 

@@ -93,20 +93,21 @@ impl ClipBends {
         let space = options.motion_space.unwrap_or(rig.global_bend().motion_space);
         let curve = options.curve.unwrap_or(rig.global_bend().curve);
 
-        // Poses for frames -1 ..= frames, in the chosen motion space.
-        let poses: Vec<Pose> = (-1..=frames as i64)
-            .map(|t| {
-                let mut p = anim::sample(rig, Some(clip), t as f32);
-                let o = motion_origin(&p, space);
-                for b in &mut p.bones {
-                    b.start -= o;
-                    b.end -= o;
-                }
-                p
-            })
-            .collect();
-        let pose_at = |t: i64| &poses[(t + 1) as usize];
+        // Poses in the chosen motion space, three at a time (frames t-1, t, t+1): memory
+        // stays one rig's worth whatever the clip's length.
+        let sample = |t: i64, out: &mut Pose| {
+            anim::sample_into(rig, Some(clip), t as f32, out);
+            let o = motion_origin(out, space);
+            for b in &mut out.bones {
+                b.start -= o;
+                b.end -= o;
+            }
+        };
+        let (mut before, mut current, mut after) = (Pose::default(), Pose::default(), Pose::default());
+        sample(-1, &mut before);
+        sample(0, &mut current);
 
+        // frames x bendable bones is within the rig's `max_bone_frames`, checked on loading.
         let mut data = vec![
             BoneFrame {
                 solution: BendSolution::STILL,
@@ -116,19 +117,22 @@ impl ClipBends {
             frames * nb
         ];
         for t in 0..frames as i64 {
-            let now = pose_at(t);
+            sample(t + 1, &mut after);
             // The other sampled frame, and whether it comes after (forward difference).
             let other = if options.causal {
-                (looping || t > 0).then(|| (pose_at(t - 1), false))
+                (looping || t > 0).then_some((&before, false))
             } else if looping || t + 1 < frames as i64 {
-                Some((pose_at(t + 1), true))
+                Some((&after, true))
             } else if t > 0 {
-                Some((pose_at(t - 1), false))
+                Some((&before, false))
             } else {
                 None
             };
+            let now = &current;
             for (k, &b) in bones.iter().enumerate() {
-                let settings = rig.bone(b).bend().expect("bendable");
+                let Some(settings) = rig.bone(b).bend() else {
+                    continue;
+                };
                 let params = BendParams {
                     b_max: options.b_max.unwrap_or(settings.b_max),
                     v_max: options.v_max.unwrap_or(settings.v_max),
@@ -170,6 +174,9 @@ impl ClipBends {
                     data[t as usize * nb + pk] = cell;
                 }
             }
+            // Move the window on: t-1 <- t <- t+1.
+            std::mem::swap(&mut before, &mut current);
+            std::mem::swap(&mut current, &mut after);
         }
 
         if options.straight {
@@ -200,6 +207,15 @@ impl ClipBends {
                     cell.bend = apply_override(o, cell.bend, t as f32, c.frames() as f32, looping);
                 }
             }
+        }
+        // What is drawn: within the arc's range (overrides may add past it), never NaN (the
+        // options come from the API unchecked).
+        for cell in &mut data {
+            cell.bend = if cell.bend.is_nan() {
+                0.0
+            } else {
+                cell.bend.clamp(-bend::MAX_BEND, bend::MAX_BEND)
+            };
         }
         ClipBends {
             clip,
@@ -338,8 +354,11 @@ pub fn smooth(smoothing: Smoothing, bends: &[f32], looping: bool, fps: f32, out:
     match smoothing {
         Smoothing::None => out.copy_from_slice(bends),
         Smoothing::Paper => bend::smooth_paper_into(bends, looping, out),
+        // A sigma of 0 (or NaN) has no window: the bends as they are.
+        Smoothing::Gaussian { sigma } if sigma.is_nan() || sigma <= 0.0 => out.copy_from_slice(bends),
         Smoothing::Gaussian { sigma } => {
-            let radius = (3.0 * sigma).ceil() as i64;
+            // Past the clip's length the window only wraps onto itself again.
+            let radius = ((3.0 * sigma).ceil() as i64).min(n as i64);
             for (t, slot) in out.iter_mut().enumerate() {
                 let (mut sum, mut weight) = (0.0, 0.0);
                 for d in -radius..=radius {
@@ -376,6 +395,9 @@ pub fn smooth(smoothing: Smoothing, bends: &[f32], looping: bool, fps: f32, out:
     }
 }
 
+/// `omega * dt` past which a spring step lands on its target.
+const SPRING_SETTLED: f32 = 60.0;
+
 /// A critically damped spring that follows a target; causal, for real-time use.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SpringFollower {
@@ -411,6 +433,14 @@ impl SpringFollower {
     /// Advances by `dt` seconds toward `target` (exact for a target held over the step).
     pub fn step(&mut self, target: f32, dt: f32) -> f32 {
         let x = self.value - target;
+        let settling = self.omega * dt;
+        if settling.is_nan() || settling > SPRING_SETTLED {
+            // A step this long leaves e^-(omega dt) below 1e-26: the spring has settled. (The
+            // formula below would multiply an overflowing `j * dt` by a zero.)
+            self.value = target;
+            self.velocity = 0.0;
+            return self.value;
+        }
         let e = (-self.omega * dt).exp();
         let j = self.velocity + self.omega * x;
         self.value = target + (x + j * dt) * e;

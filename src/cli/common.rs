@@ -2,8 +2,10 @@
 //! the bend flags, and the exit code of an error.
 
 use anyhow::Context;
+use std::io::Read;
 use std::path::Path;
-use toonbend::{ClipId, Rig, RigError};
+use std::sync::OnceLock;
+use toonbend::{ClipId, Limits, Rig, RigError};
 
 /// The built-in example character, embedded so that it works from any directory.
 pub const BUILTIN_WALKER: &str = include_str!("../../examples/walk_cycle/walker.json");
@@ -31,17 +33,49 @@ pub fn exit_code(e: &anyhow::Error) -> u8 {
     }
 }
 
+/// Whether the error is a write to a pipe whose reader has gone.
+pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
 /// A bad-input error with a message.
 pub fn bad_input(message: impl Into<String>) -> anyhow::Error {
     anyhow::Error::new(BadInput(message.into()))
 }
 
-/// Reads and validates a rig; errors name the file.
+/// The limits every subcommand reads its rig with: the defaults changed by the global flags.
+static LIMITS: OnceLock<Limits> = OnceLock::new();
+
+/// Sets the limits [`load_rig`] uses (once, from the global flags, before any rig is read).
+pub fn set_limits(limits: Limits) {
+    let _ = LIMITS.set(limits);
+}
+
+fn limits() -> Limits {
+    LIMITS.get().copied().unwrap_or_default()
+}
+
+/// Reads and validates a rig; errors name the file, and each line of a list of problems
+/// starts with it.
 pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
     let shown = path.display().to_string();
-    if shown == BUILTIN_WALKER_NAME {
-        return Rig::from_json(BUILTIN_WALKER).with_context(|| "the built-in walker is invalid".to_string());
-    }
+    let limits = limits();
+    let bytes = if shown == BUILTIN_WALKER_NAME {
+        BUILTIN_WALKER.as_bytes().to_vec()
+    } else {
+        read_rig_file(path, &shown, &limits)?
+    };
+    Rig::from_slice(&bytes, &limits).map_err(|e| {
+        let lines: Vec<String> = e.to_string().lines().map(|l| format!("{shown}: {l}")).collect();
+        bad_input(lines.join("\n"))
+    })
+}
+
+/// The bytes of a regular file of at most `max_file_bytes`, read without trusting its size.
+fn read_rig_file(path: &Path, shown: &str, limits: &Limits) -> anyhow::Result<Vec<u8>> {
     let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => bad_input(format!("{shown}: no such file")),
         _ => anyhow::Error::new(e).context(format!("{shown}: cannot read")),
@@ -51,16 +85,33 @@ pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
             "{shown}: is a directory, expected a toonbend/1 JSON file"
         )));
     }
-    let limits = toonbend::Limits::default();
-    if meta.len() > limits.max_file_bytes {
+    if !meta.is_file() {
+        // A pipe or a device may never end (or never start): only files are read.
         return Err(bad_input(format!(
-            "{shown}: the file is {} bytes, above the limit max_file_bytes of {} bytes",
-            meta.len(),
-            limits.max_file_bytes
+            "{shown}: not a regular file (a device, pipe or socket), expected a toonbend/1 JSON file"
         )));
     }
-    let bytes = std::fs::read(path).with_context(|| format!("{shown}: cannot read"))?;
-    Rig::from_slice(&bytes, &limits).map_err(|e| anyhow::Error::new(e).context(shown))
+    let too_big = |found: u64| {
+        bad_input(format!(
+            "{shown}: the file is {found} bytes or more, above the limit max_file_bytes = {} ({} MiB); \
+             raise it with --max-file-mb",
+            limits.max_file_bytes,
+            limits.max_file_bytes >> 20
+        ))
+    };
+    if meta.len() > limits.max_file_bytes {
+        return Err(too_big(meta.len()));
+    }
+    let file = std::fs::File::open(path).with_context(|| format!("{shown}: cannot read"))?;
+    // The file may grow between the size check and the read: read one byte past the limit.
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(limits.max_file_bytes.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .with_context(|| format!("{shown}: cannot read"))?;
+    if bytes.len() as u64 > limits.max_file_bytes {
+        return Err(too_big(bytes.len() as u64));
+    }
+    Ok(bytes)
 }
 
 /// The clip named, or the rig's first.
@@ -68,13 +119,15 @@ pub fn choose_clip(rig: &Rig, name: Option<&str>, file: &Path) -> anyhow::Result
     match name {
         Some(n) => rig.clip_id(n).ok_or_else(|| {
             let known: Vec<&str> = rig.clips().iter().map(|c| c.name()).collect();
+            let hint = toonbend::error::nearest(n, known.iter().copied())
+                .map_or(String::new(), |k| format!(" (did you mean \"{k}\"?)"));
             bad_input(format!(
-                "{}: unknown clip \"{n}\" (the rig has: {})",
+                "--clip: unknown clip \"{n}\"{hint}; {} has {}",
                 file.display(),
                 if known.is_empty() {
                     "no clips".to_string()
                 } else {
-                    known.join(", ")
+                    format!("clips {}", known.join(", "))
                 }
             ))
         }),
@@ -88,10 +141,10 @@ pub fn choose_clip(rig: &Rig, name: Option<&str>, file: &Path) -> anyhow::Result
 #[derive(Debug, Clone, clap::Args)]
 pub struct BendFlags {
     /// Largest bend in degrees, for every bone (0 draws the animation straight).
-    #[arg(long, value_name = "DEG")]
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub b_max: Option<f32>,
     /// Full-bend speed in rig units per second, for every bone.
-    #[arg(long, value_name = "V")]
+    #[arg(long, value_name = "V", allow_negative_numbers = true)]
     pub v_max: Option<f32>,
     /// Where motion is measured: `world` (default), or `root` (as on a treadmill).
     #[arg(long, value_name = "SPACE")]
@@ -147,13 +200,15 @@ impl BendFlags {
             && !(b.is_finite() && (0.0..=180.0).contains(&b))
         {
             return Err(bad_input(format!(
-                "--b-max must be from 0 to 180 degrees, found {b}"
+                "--b-max: expected degrees from 0 to 180, found {b}"
             )));
         }
         if let Some(v) = self.v_max
             && !(v.is_finite() && v > 0.0)
         {
-            return Err(bad_input(format!("--v-max must be above 0, found {v}")));
+            return Err(bad_input(format!(
+                "--v-max: expected a speed above 0 (rig units per second), found {v}"
+            )));
         }
         Ok(toonbend::SolveOptions {
             b_max: self.b_max.map(f32::to_radians),

@@ -1,7 +1,9 @@
 //! `validate` and `inspect`: a rig's summary, and its bends frame by frame.
 
-use std::fmt::Write as _;
+use std::io::{self, BufWriter, Write};
 use std::path::PathBuf;
+
+use anyhow::Context as _;
 
 use toonbend::{BendStats, ClipBends};
 
@@ -41,8 +43,10 @@ enum Format {
 
 pub fn validate(a: &ValidateArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
-    let frames: u32 = rig.clips().iter().map(|c| c.frames()).sum();
-    println!(
+    let frames: u64 = rig.clips().iter().map(|c| u64::from(c.frames())).sum();
+    let mut out = std::io::stdout().lock();
+    writeln!(
+        out,
         "{}: ok: {} bones ({} bendable), {} strokes, {} clips, {} frames",
         a.rig.display(),
         rig.bones().len(),
@@ -50,8 +54,9 @@ pub fn validate(a: &ValidateArgs) -> anyhow::Result<()> {
         rig.strokes().len(),
         rig.clips().len(),
         frames
-    );
-    Ok(())
+    )
+    .and_then(|()| out.flush())
+    .context("writing to stdout")
 }
 
 const COLUMNS: [&str; 11] = [
@@ -73,40 +78,54 @@ pub fn inspect(a: &InspectArgs) -> anyhow::Result<()> {
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
     let options = a.bend.options()?;
     let bends = ClipBends::solve(&rig, clip, &options);
-    let out = if a.summary {
-        summary(&rig, &bends, rig.clip(clip).looping(), a.format)
+    // Rows are written as they are made: a long clip of a large rig has millions.
+    let mut out = BufWriter::new(std::io::stdout().lock());
+    if a.summary {
+        summary(&mut out, &rig, &bends, rig.clip(clip).looping(), a.format)
     } else {
-        rows(&rig, &bends, a.format)
-    };
-    print!("{out}");
-    Ok(())
-}
-
-fn rows(rig: &toonbend::Rig, bends: &ClipBends, format: Format) -> String {
-    let mut table: Vec<[String; 11]> = Vec::new();
-    for t in 0..bends.frames() {
-        for &b in bends.bones() {
-            let c = bends.get(t, b).expect("bendable bone");
-            let s = &c.solution;
-            table.push([
-                t.to_string(),
-                rig.bone(b).name().to_string(),
-                format!("{:.3}", s.theta.to_degrees()),
-                s.phi.map_or(String::new(), |p| format!("{:.3}", p.to_degrees())),
-                format!("{:.3}", s.skew.to_degrees()),
-                format!("{:.3}", s.gamma.to_degrees()),
-                format!("{:.3}", s.speed),
-                format!("{:.4}", s.factor),
-                format!("{:.4}", s.raw),
-                format!("{:.3}", c.bend.to_degrees()),
-                s.kind.as_str().to_string(),
-            ]);
-        }
+        rows(&mut out, &rig, &bends, a.format)
     }
-    render(&COLUMNS, &table, format)
+    .and_then(|()| out.flush())
+    .context("writing to stdout")
 }
 
-fn summary(rig: &toonbend::Rig, bends: &ClipBends, looping: bool, format: Format) -> String {
+/// Calls `each` with every row; called twice for a table (widths, then text).
+type Rows<'a, const N: usize> =
+    dyn FnMut(&mut dyn FnMut(&[String; N]) -> io::Result<()>) -> io::Result<()> + 'a;
+
+fn rows(out: &mut dyn Write, rig: &toonbend::Rig, bends: &ClipBends, format: Format) -> io::Result<()> {
+    let mut each = |emit: &mut dyn FnMut(&[String; 11]) -> io::Result<()>| {
+        for t in 0..bends.frames() {
+            for &b in bends.bones() {
+                let Some(c) = bends.get(t, b) else { continue };
+                let s = &c.solution;
+                emit(&[
+                    t.to_string(),
+                    rig.bone(b).name().to_string(),
+                    format!("{:.3}", s.theta.to_degrees()),
+                    s.phi.map_or(String::new(), |p| format!("{:.3}", p.to_degrees())),
+                    format!("{:.3}", s.skew.to_degrees()),
+                    format!("{:.3}", s.gamma.to_degrees()),
+                    format!("{:.3}", s.speed),
+                    format!("{:.4}", s.factor),
+                    format!("{:.4}", s.raw),
+                    format!("{:.3}", c.bend.to_degrees()),
+                    s.kind.as_str().to_string(),
+                ])?;
+            }
+        }
+        Ok(())
+    };
+    write_rows(out, &COLUMNS, &mut each, format)
+}
+
+fn summary(
+    out: &mut dyn Write,
+    rig: &toonbend::Rig,
+    bends: &ClipBends,
+    looping: bool,
+    format: Format,
+) -> io::Result<()> {
     let columns = [
         "bone",
         "mean_abs_bend_deg",
@@ -114,77 +133,79 @@ fn summary(rig: &toonbend::Rig, bends: &ClipBends, looping: bool, format: Format
         "sign_flips",
         "max_jump_deg",
     ];
-    let table: Vec<[String; 5]> = bends
-        .bones()
-        .iter()
-        .map(|&b| {
+    let mut each = |emit: &mut dyn FnMut(&[String; 5]) -> io::Result<()>| {
+        for &b in bends.bones() {
             let s = BendStats::of(&bends.series(b), looping);
-            [
+            emit(&[
                 rig.bone(b).name().to_string(),
                 format!("{:.2}", s.mean_abs.to_degrees()),
                 format!("{:.2}", s.max_abs.to_degrees()),
                 s.sign_flips.to_string(),
                 format!("{:.2}", s.max_jump.to_degrees()),
-            ]
-        })
-        .collect();
-    render(&columns, &table, format)
+            ])?;
+        }
+        Ok(())
+    };
+    write_rows(out, &columns, &mut each, format)
+}
+
+/// Whether a cell is written as a JSON number: the decimal text of a finite number.
+fn is_json_number(v: &str) -> bool {
+    v.parse::<f64>().is_ok_and(f64::is_finite)
+        && v.bytes().all(|b| b.is_ascii_digit() || b == b'-' || b == b'.')
 }
 
 /// Writes rows as an aligned table, CSV, or a JSON array of objects (numbers as numbers).
-fn render<const N: usize>(columns: &[&str; N], rows: &[[String; N]], format: Format) -> String {
-    let mut out = String::new();
+fn write_rows<const N: usize>(
+    out: &mut dyn Write,
+    columns: &[&str; N],
+    rows: &mut Rows<'_, N>,
+    format: Format,
+) -> io::Result<()> {
     match format {
         Format::Csv => {
-            out.push_str(&columns.join(","));
-            out.push('\n');
-            for r in rows {
-                out.push_str(&r.join(","));
-                out.push('\n');
-            }
+            writeln!(out, "{}", columns.join(","))?;
+            rows(&mut |r| writeln!(out, "{}", r.join(",")))
         }
         Format::Table => {
             let mut width = columns.map(str::len);
-            for r in rows {
+            rows(&mut |r| {
                 for (w, cell) in width.iter_mut().zip(r) {
                     *w = (*w).max(cell.len());
                 }
+                Ok(())
+            })?;
+            for (c, w) in columns.iter().zip(width) {
+                write!(out, "{c:>w$}  ")?;
             }
-            for (i, c) in columns.iter().enumerate() {
-                let _ = write!(out, "{:>w$}  ", c, w = width[i]);
-            }
-            out.push('\n');
-            for r in rows {
-                for (i, c) in r.iter().enumerate() {
-                    let _ = write!(out, "{:>w$}  ", c, w = width[i]);
+            writeln!(out)?;
+            rows(&mut |r| {
+                for (c, w) in r.iter().zip(width) {
+                    write!(out, "{c:>w$}  ")?;
                 }
-                out.push('\n');
-            }
+                writeln!(out)
+            })
         }
         Format::Json => {
-            let items: Vec<serde_json::Value> = rows
-                .iter()
-                .map(|r| {
-                    let map: serde_json::Map<String, serde_json::Value> = columns
-                        .iter()
-                        .zip(r)
-                        .map(|(c, v)| {
-                            let value = if v.is_empty() {
-                                serde_json::Value::Null
-                            } else if let Ok(n) = v.parse::<f64>() {
-                                serde_json::json!(n)
-                            } else {
-                                serde_json::Value::String(v.clone())
-                            };
-                            (c.to_string(), value)
-                        })
-                        .collect();
-                    serde_json::Value::Object(map)
-                })
-                .collect();
-            out = serde_json::to_string_pretty(&items).expect("plain values");
-            out.push('\n');
+            let mut first = true;
+            write!(out, "[")?;
+            rows(&mut |r| {
+                write!(out, "{}\n  {{", if first { "" } else { "," })?;
+                first = false;
+                for (i, (c, v)) in columns.iter().zip(r).enumerate() {
+                    let sep = if i == 0 { "" } else { ", " };
+                    let value = if v.is_empty() {
+                        "null".to_string()
+                    } else if is_json_number(v) {
+                        v.clone()
+                    } else {
+                        serde_json::Value::String(v.clone()).to_string()
+                    };
+                    write!(out, "{sep}\"{c}\": {value}")?;
+                }
+                write!(out, "}}")
+            })?;
+            writeln!(out, "\n]")
         }
     }
-    out
 }

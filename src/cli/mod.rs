@@ -5,11 +5,17 @@ mod inspect;
 
 use clap::{Parser, Subcommand};
 
-pub use common::exit_code;
+pub use common::{exit_code, is_broken_pipe};
 
 const AFTER_HELP: &str = "\
-Exit codes: 0 success, 2 bad input or usage (the message names the file and the place),
-1 any other failure (reading or writing files).
+Exit codes:
+  0  success
+  2  bad input or usage: a rig that is not a valid toonbend/1 file, a limit exceeded, a bad
+     flag value, a missing file, a directory (the message names the file, the place - line
+     and column, or a JSON path such as bones[3].length - and what was expected)
+  1  any other failure: a file that exists but cannot be read or written
+Errors go to stderr, one line each. The limits and every message are listed in docs/errors.md;
+a file raises its own limits with \"limits\": {\"max_frames\": N, ...}.
 
 RIG is a toonbend/1 JSON file, or `builtin:walker` for the example character.";
 
@@ -19,6 +25,9 @@ RIG is a toonbend/1 JSON file, or `builtin:walker` for the example character.";
 pub struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Largest rig file read, in MiB (default 64).
+    #[arg(long, global = true, value_name = "MB", value_parser = clap::value_parser!(u64).range(1..=1 << 20))]
+    max_file_mb: Option<u64>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -31,6 +40,11 @@ enum Command {
 
 /// Runs the parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    let mut limits = toonbend::Limits::default();
+    if let Some(mb) = cli.max_file_mb {
+        limits.max_file_bytes = mb << 20;
+    }
+    common::set_limits(limits);
     match cli.command {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),

@@ -1,5 +1,7 @@
 //! Integration tests: one binary, one module per area.
 
+#[cfg(feature = "cli")]
+mod bad_inputs;
 mod bend_vectors;
 mod properties;
 mod support;

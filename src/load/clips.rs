@@ -1,0 +1,193 @@
+//! The clips: timelines and overrides by bone, keys in order and in range.
+
+use glam::Vec2;
+
+use super::issues::Issues;
+use super::ranges::{MAX_BEND_DEG, MAX_BEND_SCALE, MAX_COORD, MAX_CURVE_Y, MAX_STRETCH};
+use super::skeleton::BoneIndex;
+use crate::error::Problem;
+use crate::format::{BoneTimelinesFile, CurveFile, KeyFile, OverrideFile, RigFile};
+use crate::rig2d::{BendOverride, BoneTimelines, Clip, Interpolation, Key};
+
+pub(super) fn convert_clips(file: &RigFile, index: &BoneIndex<'_>, issues: &mut Issues) -> Vec<Clip> {
+    let mut out = Vec::with_capacity(file.clips.0.len());
+    for (name, c) in &file.clips.0 {
+        let at = format!("clips.{name}");
+        if c.frames == 0 {
+            issues.push(format!("{at}.frames"), Problem::EmptyClip);
+        }
+        // Only the bones a clip animates are stored: a clip costs what its file text says.
+        let mut timelines = Vec::with_capacity(c.timelines.0.len());
+        for (bone, t) in &c.timelines.0 {
+            let tat = format!("{at}.timelines.{bone}");
+            if let Some(id) = index.lookup(bone, tat.as_str(), issues) {
+                timelines.push((id, convert_timelines(issues, &tat, t, c.frames)));
+            }
+        }
+        let mut overrides = Vec::with_capacity(c.overrides.0.len());
+        for (bone, o) in &c.overrides.0 {
+            let oat = format!("{at}.overrides.{bone}");
+            if let Some(id) = index.lookup(bone, oat.as_str(), issues) {
+                overrides.push((id, convert_override(issues, &oat, o, c.frames)));
+            }
+        }
+        // Names are unique in a clip's maps, so ids are too; sorted for lookups by id.
+        timelines.sort_by_key(|(id, _)| *id);
+        overrides.sort_by_key(|(id, _)| *id);
+        out.push(Clip {
+            name: name.clone(),
+            frames: c.frames,
+            looping: c.looping,
+            timelines,
+            overrides,
+        });
+    }
+    out
+}
+
+/// A key value out of range: the path suffix of the faulty number and the problem.
+type Fault = (&'static str, Problem);
+
+fn bounded(v: f32, what: &'static str, ok: bool, expected: &'static str) -> Result<f32, Problem> {
+    if !v.is_finite() {
+        Err(Problem::NotFinite { what, value: v })
+    } else if !ok {
+        Err(Problem::OutOfRange {
+            what,
+            expected,
+            value: f64::from(v),
+        })
+    } else {
+        Ok(v)
+    }
+}
+
+fn coordinate(v: f32, what: &'static str) -> Result<f32, Problem> {
+    bounded(v, what, v.abs() <= MAX_COORD, "from -1000000 to 1000000")
+}
+
+fn convert_timelines(issues: &mut Issues, at: &str, t: &BoneTimelinesFile, frames: u32) -> BoneTimelines {
+    BoneTimelines {
+        rotate: keys(issues, &format!("{at}.rotate"), &t.rotate, frames, |v| {
+            coordinate(*v, "rotate").map(f32::to_radians).map_err(|p| ("", p))
+        }),
+        translate: keys(issues, &format!("{at}.translate"), &t.translate, frames, |v| {
+            let x = coordinate(v[0], "translate x").map_err(|p| ("[0]", p))?;
+            let y = coordinate(v[1], "translate y").map_err(|p| ("[1]", p))?;
+            Ok(Vec2::new(x, y))
+        }),
+        stretch: keys(issues, &format!("{at}.stretch"), &t.stretch, frames, |v| {
+            let ok = *v > 0.0 && *v <= MAX_STRETCH;
+            bounded(*v, "stretch", ok, "greater than 0 and at most 1000").map_err(|p| ("", p))
+        }),
+    }
+}
+
+fn convert_override(issues: &mut Issues, at: &str, o: &OverrideFile, frames: u32) -> BendOverride {
+    let degrees = |what: &'static str| {
+        move |v: &f32| {
+            let ok = v.abs() <= MAX_BEND_DEG;
+            bounded(*v, what, ok, "from -340 to 340 degrees (the largest bend drawn)")
+                .map(f32::to_radians)
+                .map_err(|p| ("", p))
+        }
+    };
+    BendOverride {
+        add: keys(issues, &format!("{at}.add"), &o.add, frames, degrees("add")),
+        scale: keys(issues, &format!("{at}.scale"), &o.scale, frames, |v| {
+            let ok = v.abs() <= MAX_BEND_SCALE;
+            bounded(*v, "scale", ok, "from -100 to 100").map_err(|p| ("", p))
+        }),
+        replace: keys(
+            issues,
+            &format!("{at}.replace"),
+            &o.replace,
+            frames,
+            degrees("replace"),
+        ),
+    }
+}
+
+/// Why a Bezier curve cannot be used, naming the value.
+fn curve_fault(c: [f32; 4]) -> Option<String> {
+    const NAMES: [&str; 4] = ["cx1", "cy1", "cx2", "cy2"];
+    if let Some(i) = c.iter().position(|v| !v.is_finite()) {
+        return Some(format!("must be finite numbers, found {} = {}", NAMES[i], c[i]));
+    }
+    for i in [0, 2] {
+        if !(0.0..=1.0).contains(&c[i]) {
+            return Some(format!(
+                "needs cx1 and cx2 from 0 to 1 (time runs forward), found {} = {}",
+                NAMES[i], c[i]
+            ));
+        }
+    }
+    for i in [1, 3] {
+        if c[i].abs() > MAX_CURVE_Y {
+            return Some(format!(
+                "needs cy1 and cy2 from -100 to 100, found {} = {}",
+                NAMES[i], c[i]
+            ));
+        }
+    }
+    None
+}
+
+fn keys<T, U>(
+    issues: &mut Issues,
+    at: &str,
+    file: &[KeyFile<T>],
+    frames: u32,
+    value: impl Fn(&T) -> Result<U, Fault>,
+) -> Vec<Key<U>> {
+    let mut out = Vec::with_capacity(file.len());
+    let mut previous: Option<f32> = None;
+    for (i, k) in file.iter().enumerate() {
+        let kat = format!("{at}[{i}]");
+        if !issues.finite(format!("{kat}.frame"), "frame", k.frame) {
+            continue;
+        }
+        if k.frame < 0.0 || k.frame > frames as f32 {
+            issues.push(
+                format!("{kat}.frame"),
+                Problem::KeyOutsideClip {
+                    frame: k.frame,
+                    frames,
+                },
+            );
+        }
+        match previous {
+            Some(p) if k.frame == p => {
+                issues.push(format!("{kat}.frame"), Problem::DuplicateKey { frame: k.frame })
+            }
+            Some(p) if k.frame < p => issues.push(
+                format!("{kat}.frame"),
+                Problem::KeysOutOfOrder {
+                    frame: k.frame,
+                    previous: p,
+                },
+            ),
+            _ => {}
+        }
+        previous = Some(k.frame);
+        let interpolation = match k.curve {
+            CurveFile::Linear => Interpolation::Linear,
+            CurveFile::Stepped => Interpolation::Stepped,
+            CurveFile::Bezier(c) => {
+                if let Some(reason) = curve_fault(c) {
+                    issues.push(format!("{kat}.curve"), Problem::BadCurve { reason });
+                }
+                Interpolation::Bezier(c)
+            }
+        };
+        match value(&k.value) {
+            Ok(v) => out.push(Key {
+                frame: k.frame,
+                value: v,
+                interpolation,
+            }),
+            Err((suffix, problem)) => issues.push(format!("{kat}.value{suffix}"), problem),
+        }
+    }
+    out
+}
