@@ -15,7 +15,7 @@
 use glam::Vec2;
 
 use crate::anim::{BonePose, Pose};
-use crate::bend::{BendSolution, Curve};
+use crate::bend::Curve;
 use crate::rig2d::{BoneId, MotionSpace, Rig};
 use crate::solve::{self, BoneDeform, BoneFrame, FrameSolver, SpringFollower};
 
@@ -130,11 +130,7 @@ impl RealtimeBender {
         let solver = FrameSolver::new(rig, options.b_max, options.v_max, curve);
         let nb = solver.bones().len();
         let n = rig.bones().len();
-        let still = BoneFrame {
-            solution: BendSolution::STILL,
-            bend: 0.0,
-            hyperextended: false,
-        };
+        let still = BoneFrame::STILL;
         let half_life = match options.smoothing {
             RealtimeSmoothing::Spring { half_life } => half_life,
             _ => 1.0,

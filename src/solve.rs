@@ -24,6 +24,9 @@ pub struct SolveOptions {
     pub causal: bool,
     /// Every bend 0: the same animation, unbent.
     pub straight: bool,
+    /// Blends a hinge into its hyperextended pair over this many radians before the limit,
+    /// instead of the paper's hard switch at the limit. `None`: the paper's switch.
+    pub hyper_blend: Option<f32>,
 }
 
 /// One bendable bone on one frame of a solved clip.
@@ -35,6 +38,28 @@ pub struct BoneFrame {
     pub bend: f32,
     /// Whether the bone is half of a hyperextended pair on this frame.
     pub hyperextended: bool,
+    /// With [`SolveOptions::hyper_blend`], a hinge nearing its limit: how far its pair's one
+    /// arc is blended in, and that arc's bend. `None` with the paper's hard switch.
+    pub pair_blend: Option<PairBlend>,
+}
+
+/// A hinge on its way to hyperextension: the pair's combined arc, blended in by `weight`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PairBlend {
+    /// 0 (the bones' own arcs) to 1 (the pair's arc), a smoothstep over the blend range.
+    pub weight: f32,
+    /// The pair's combined bend (radians), computed as at the limit.
+    pub bend: f32,
+}
+
+impl BoneFrame {
+    /// A bone that did not move.
+    pub const STILL: BoneFrame = BoneFrame {
+        solution: BendSolution::STILL,
+        bend: 0.0,
+        hyperextended: false,
+        pair_blend: None,
+    };
 }
 
 /// The solved bends of one clip: every bendable bone on every frame `0..frames`.
@@ -115,6 +140,7 @@ pub(crate) struct FrameSolver {
     column: Vec<Option<usize>>,
     setups: Vec<BoneSetup>,
     hinge_tolerance: f32,
+    hyper_blend: Option<f32>,
 }
 
 impl FrameSolver {
@@ -150,7 +176,15 @@ impl FrameSolver {
             column,
             setups,
             hinge_tolerance: rig.global_bend().hinge_tolerance,
+            hyper_blend: None,
         }
+    }
+
+    /// Blends hinges into their pairs over `range` radians before the limit (see
+    /// [`SolveOptions::hyper_blend`]).
+    pub(crate) fn with_hyper_blend(mut self, range: Option<f32>) -> FrameSolver {
+        self.hyper_blend = range.filter(|r| *r > 0.0);
+        self
     }
 
     /// The bendable bones, parents first: the order of the cells of [`FrameSolver::solve_frame`].
@@ -186,9 +220,8 @@ impl FrameSolver {
             let hyper = setup
                 .hinge
                 .filter(|&(p, limit, _)| pair_is_hyperextended(now, p, b, limit, self.hinge_tolerance));
-            let start = hyper.map_or(now.bone(b).start, |(p, _, _)| now.bone(p).start);
             let end = now.bone(b).end;
-            let solution = match other {
+            let solve_from = |start: Vec2| match other {
                 None => BendSolution::STILL,
                 Some((o, forward)) => {
                     let moved = o.bone(b).end;
@@ -204,11 +237,30 @@ impl FrameSolver {
                     bend::solve(&motion, &BendParams { fps, ..setup.params })
                 }
             };
-            let cell = BoneFrame {
+            let start = hyper.map_or(now.bone(b).start, |(p, _, _)| now.bone(p).start);
+            let solution = solve_from(start);
+            let mut cell = BoneFrame {
                 solution,
                 bend: solution.bend,
                 hyperextended: hyper.is_some(),
+                pair_blend: None,
             };
+            // Short of the limit, within the blend range: the pair's arc fades in.
+            if let (None, Some(range), Some((p, limit, pk))) = (hyper, self.hyper_blend, setup.hinge) {
+                let interior = bend::interior_angle(now.bone(p).start, now.bone(b).start, now.bone(b).end);
+                let x = ((interior - (limit - self.hinge_tolerance - range)) / range).clamp(0.0, 1.0);
+                let weight = x * x * (3.0 - 2.0 * x);
+                if weight > 0.0 {
+                    let pair = PairBlend {
+                        weight,
+                        bend: solve_from(now.bone(p).start).bend,
+                    };
+                    cell.pair_blend = Some(pair);
+                    if let Some(pk) = pk {
+                        out[pk].pair_blend = Some(pair);
+                    }
+                }
+            }
             out[k] = cell;
             // Parents come first, so the pair's bend replaces the parent's own.
             if let Some((_, _, Some(pk))) = hyper {
@@ -227,7 +279,8 @@ impl ClipBends {
         let looping = c.looping();
         let space = options.motion_space.unwrap_or(rig.global_bend().motion_space);
         let curve = options.curve.unwrap_or(rig.global_bend().curve);
-        let solver = FrameSolver::new(rig, options.b_max, options.v_max, curve);
+        let solver =
+            FrameSolver::new(rig, options.b_max, options.v_max, curve).with_hyper_blend(options.hyper_blend);
         let nb = solver.bones().len();
 
         // Poses in the chosen motion space, three at a time (frames t-1, t, t+1): memory
@@ -241,14 +294,7 @@ impl ClipBends {
         sample(0, &mut current);
 
         // frames x bendable bones is within the rig's `max_bone_frames`, checked on loading.
-        let mut data = vec![
-            BoneFrame {
-                solution: BendSolution::STILL,
-                bend: 0.0,
-                hyperextended: false,
-            };
-            frames * nb
-        ];
+        let mut data = vec![BoneFrame::STILL; frames * nb];
         for t in 0..frames as i64 {
             sample(t + 1, &mut after);
             // The other sampled frame, and whether it comes after (forward difference).
@@ -271,6 +317,9 @@ impl ClipBends {
         if options.straight {
             for cell in &mut data {
                 cell.bend = 0.0;
+                if let Some(pair) = &mut cell.pair_blend {
+                    pair.bend = 0.0;
+                }
             }
         }
         let smoothing = options.smoothing.unwrap_or(rig.global_bend().smoothing);
@@ -384,6 +433,7 @@ pub fn deformers_into(
         out.push(BoneDeform {
             pose: bp,
             arc: BoneArc::new(bp.start, bp.end, front, here.map_or(0.0, |c| c.bend)),
+            blend: None,
         });
     }
     // A hyperextended pair is carried on one arc from the parent's start to the child's end,
@@ -401,6 +451,24 @@ pub fn deformers_into(
         out[b.index()].arc = arc;
         out[p.index()].arc = arc;
     }
+    // A hinge nearing its limit: the pair's arc blended into both bones' own.
+    for b in rig.bone_ids() {
+        let Some(BoneFrame {
+            pair_blend: Some(pair),
+            hyperextended: false,
+            ..
+        }) = cell(b)
+        else {
+            continue;
+        };
+        let Some((p, _)) = hinge_parent(rig, b) else {
+            continue;
+        };
+        let front = rig.bone(b).bend().map_or(1.0, |s| s.front);
+        let arc = BoneArc::new(pose.bone(p).start, pose.bone(b).end, front, pair.bend);
+        out[b.index()].blend = Some((arc, pair.weight));
+        out[p.index()].blend = Some((arc, pair.weight));
+    }
 }
 
 /// How one bone's art is carried on a frame: rigidly by its pose, then bent on its arc.
@@ -410,6 +478,8 @@ pub struct BoneDeform {
     pub pose: BonePose,
     /// The arc its art follows (its own, or its hyperextended pair's).
     pub arc: BoneArc,
+    /// With a hyperextension blend: the pair's arc and its weight, mixed with `arc`.
+    pub blend: Option<(BoneArc, f32)>,
 }
 
 impl BoneDeform {
@@ -423,7 +493,19 @@ impl BoneDeform {
     #[must_use]
     pub fn map_frame(&self, local: Vec2) -> ArcFrame {
         let straight = self.pose.to_world(local);
-        self.arc.frame_of_world(straight)
+        let own = self.arc.frame_of_world(straight);
+        match self.blend {
+            None => own,
+            Some((pair, w)) => {
+                let other = pair.frame_of_world(straight);
+                let mix = |a: Vec2, b: Vec2| a.lerp(b, w).normalize_or(a);
+                ArcFrame {
+                    point: own.point.lerp(other.point, w),
+                    tangent: mix(own.tangent, other.tangent),
+                    normal: mix(own.normal, other.normal),
+                }
+            }
+        }
     }
 }
 
@@ -566,11 +648,16 @@ pub struct BendStats {
     pub max_abs: f32,
     /// Frames whose bend has the opposite sign of the next frame's (wrapping on a loop).
     pub sign_flips: usize,
+    /// Sign flips where both bends are at least [`BendStats::VISIBLE`]: the pops an eye catches.
+    pub visible_flips: usize,
     /// Largest `|bend[t+1] - bend[t]|`, radians (wrapping on a loop).
     pub max_jump: f32,
 }
 
 impl BendStats {
+    /// The smallest bend that counts toward [`BendStats::visible_flips`]: 2 degrees.
+    pub const VISIBLE: f32 = 2.0 * std::f32::consts::PI / 180.0;
+
     /// The statistics of one series.
     #[must_use]
     pub fn of(series: &[f32], looping: bool) -> BendStats {
@@ -579,6 +666,7 @@ impl BendStats {
             mean_abs: 0.0,
             max_abs: 0.0,
             sign_flips: 0,
+            visible_flips: 0,
             max_jump: 0.0,
         };
         if n == 0 {
@@ -596,6 +684,9 @@ impl BendStats {
             };
             if b * next < 0.0 {
                 stats.sign_flips += 1;
+                if b.abs() >= Self::VISIBLE && next.abs() >= Self::VISIBLE {
+                    stats.visible_flips += 1;
+                }
             }
             stats.max_jump = stats.max_jump.max((next - b).abs());
         }
@@ -645,5 +736,8 @@ mod tests {
         assert!((s.max_abs - 0.2).abs() < 1e-6);
         let s = BendStats::of(&[0.1, 0.2, -0.1, -0.2], false);
         assert_eq!(s.sign_flips, 1);
+        assert_eq!(s.visible_flips, 1);
+        let s = BendStats::of(&[0.1, -0.01, 0.1], false);
+        assert_eq!((s.sign_flips, s.visible_flips), (2, 0));
     }
 }

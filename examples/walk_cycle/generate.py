@@ -386,7 +386,7 @@ def walk_clip():
         a = {n: t(p) for n, t in tracks.items()}
         for s in ("l", "r"):
             # Cartoon push: a deeper knee in the down pose, a longer arm swing, livelier elbows.
-            a[f"knee_{s}"] = a[f"knee_{s}"] * 1.25 + 4.0
+            a[f"knee_{s}"] = a[f"knee_{s}"] * 1.35
             a[f"thigh_{s}"] *= 1.15
             a[f"arm_{s}"] *= 1.7
             a[f"elbow_{s}"] = a[f"elbow_{s}"] * 1.3 + 8.0

@@ -160,6 +160,10 @@ pub struct BendFlags {
     /// commas or white space; the first must be 0).
     #[arg(long, value_parser = parse_curve, value_name = "CURVE")]
     pub curve: Option<CurveArg>,
+    /// Blend a hinge into its hyperextended pair over DEG degrees before its limit, instead of
+    /// the paper's hard switch at the limit.
+    #[arg(long, value_name = "DEG")]
+    pub hyper_blend: Option<f32>,
 }
 
 /// `--motion-space` values.
@@ -250,6 +254,13 @@ impl BendFlags {
                 "--v-max: expected a speed above 0 (rig units per second), found {v}"
             )));
         }
+        if let Some(h) = self.hyper_blend
+            && !(h.is_finite() && h > 0.0 && h <= 90.0)
+        {
+            return Err(bad_input(format!(
+                "--hyper-blend must be above 0 and at most 90 degrees, found {h}"
+            )));
+        }
         Ok(toonbend::SolveOptions {
             b_max: self.b_max.map(f32::to_radians),
             v_max: self.v_max,
@@ -265,6 +276,7 @@ impl BendFlags {
             }),
             curve: self.curve.as_ref().map(CurveArg::curve).transpose()?,
             causal: self.causal,
+            hyper_blend: self.hyper_blend.map(f32::to_radians),
             straight: false,
         })
     }

@@ -131,17 +131,24 @@ fn summary(
         "mean_abs_bend_deg",
         "max_abs_bend_deg",
         "sign_flips",
+        "visible_flips",
         "max_jump_deg",
+        "hyper_frames",
     ];
-    let mut each = |emit: &mut dyn FnMut(&[String; 5]) -> io::Result<()>| {
+    let mut each = |emit: &mut dyn FnMut(&[String; 7]) -> io::Result<()>| {
         for &b in bends.bones() {
             let s = BendStats::of(&bends.series(b), looping);
+            let hyper = (0..bends.frames())
+                .filter(|&t| bends.get(t, b).is_some_and(|c| c.hyperextended))
+                .count();
             emit(&[
                 rig.bone(b).name().to_string(),
                 format!("{:.2}", s.mean_abs.to_degrees()),
                 format!("{:.2}", s.max_abs.to_degrees()),
                 s.sign_flips.to_string(),
+                s.visible_flips.to_string(),
                 format!("{:.2}", s.max_jump.to_degrees()),
+                hyper.to_string(),
             ])?;
         }
         Ok(())

@@ -7,6 +7,7 @@ mod bvh_import;
 mod cli_import_bvh;
 mod curves_cli;
 mod format_doc;
+mod hyper_blend;
 mod line_of_action;
 mod properties;
 mod realtime;
