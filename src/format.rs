@@ -40,6 +40,25 @@ pub struct RigFile {
     /// Limits a file may raise for itself (see `docs/format.md`, "Limits").
     #[serde(default)]
     pub limits: Option<LimitsFile>,
+    /// Where the renderer puts the ground and which bones cast contact shadows (optional).
+    #[serde(default)]
+    pub stage: Option<StageFile>,
+}
+
+/// The stage the renderer draws the character on. Every field is optional.
+#[derive(Debug, Deserialize, Default)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct StageFile {
+    /// The y of the ground line, in rig units (world axes). Absent: the lowest point the art
+    /// reaches over the clip being drawn.
+    #[serde(default)]
+    pub ground: Option<f32>,
+    /// Bones that cast a soft contact shadow on the ground, shrinking as they lift. Absent:
+    /// every bone without children whose art comes down to the ground on some frame of the
+    /// clip (the feet, for a character standing on them). `[]`: no shadows.
+    #[serde(default)]
+    pub shadows: Option<Vec<String>>,
 }
 
 /// The rig's y-axis direction.

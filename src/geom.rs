@@ -1,5 +1,21 @@
 //! Stroke geometry apart from pixels: SVG path data parsed into Bezier paths, flattened so
 //! that the bent curve stays within a tolerance, and carried through each bone's arc.
+//!
+//! [`PreparedRig`] parses a rig's strokes once; [`PreparedRig::deform_into`] takes one frame's
+//! [`BoneDeform`](crate::BoneDeform)s and gives a [`DeformedFrame`]: per stroke, in drawing
+//! order, world-space polylines and, for limbs, the tube outlines to fill.
+
+mod deform;
+mod flatten;
+mod polyline;
+#[cfg(test)]
+mod tests;
+mod tube;
+
+pub use deform::{DeformedFrame, DeformedStroke, PreparedRig, StrokePathError, StrokeStyle};
+pub use flatten::{ChainMap, FlatSink, flatten_mapped};
+pub use polyline::{Bounds, Polylines, distance_to_polyline, distance_to_segment};
+pub use tube::{TubeScratch, signed_area2, tube_outline};
 
 use kurbo::BezPath;
 
@@ -109,7 +125,7 @@ fn syntax(data: &str, e: &svgtypes::Error) -> PathError {
 }
 
 #[cfg(test)]
-mod tests {
+mod parse_tests {
     use super::*;
 
     #[test]

@@ -73,6 +73,8 @@ pub mod format;
 #[cfg(feature = "render")]
 pub mod geom;
 pub mod load;
+#[cfg(feature = "render")]
+pub mod render;
 pub mod rig2d;
 pub mod solve;
 

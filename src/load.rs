@@ -9,7 +9,7 @@ use crate::format::{
 };
 use crate::rig2d::{
     BendOverride, Bone, BoneBend, BoneId, BoneTimelines, Clip, GlobalBend, Interpolation, Key, MotionSpace,
-    Rgba, Rig, Smoothing, Stroke, StrokeKind, YAxis,
+    Rgba, Rig, Smoothing, Stage, Stroke, StrokeKind, YAxis,
 };
 
 /// Caps against runaway input, each checked before the work it protects.
@@ -218,7 +218,7 @@ fn explain_unknown_field(message: &str) -> String {
         return message.to_string();
     };
     let field = &rest[..end];
-    let known: Vec<&str> = rest[end..].split('`').skip(1).step_by(2).collect();
+    let known: Vec<&str> = rest[end + 1..].split('`').skip(1).step_by(2).collect();
     match nearest(field, known.iter().copied()) {
         Some(n) => format!(
             "unknown field \"{field}\" (did you mean \"{n}\"?); known fields: {}",
@@ -398,6 +398,7 @@ fn convert(file: RigFile, base: &Limits) -> Result<Rig, RigError> {
     let bones = convert_bones(&file, &global, &limits, &mut issues)?;
     let strokes = convert_strokes(&file, &bones, &limits, &mut issues);
     let clips = convert_clips(&file, &bones, &mut issues);
+    let stage = convert_stage(&file, &bones, &mut issues);
 
     if !issues.0.is_empty() {
         return Err(RigError::Invalid(issues.0));
@@ -413,7 +414,45 @@ fn convert(file: RigFile, base: &Limits) -> Result<Rig, RigError> {
         bones,
         strokes,
         clips,
+        stage,
     })
+}
+
+fn convert_stage(file: &RigFile, bones: &[Bone], issues: &mut Issues) -> Stage {
+    let Some(st) = &file.stage else {
+        return Stage::default();
+    };
+    if let Some(g) = st.ground {
+        issues.finite("stage.ground", "ground", g);
+    }
+    let shadows = st.shadows.as_ref().map(|names| {
+        let mut ids: Vec<BoneId> = Vec::with_capacity(names.len());
+        for (i, name) in names.iter().enumerate() {
+            let at = format!("stage.shadows[{i}]");
+            match lookup(bones, name) {
+                Ok(id) => {
+                    if let Some(first) = names[..i].iter().position(|n| n == name) {
+                        issues.push(
+                            at,
+                            Problem::DuplicateName {
+                                what: "shadow bone",
+                                name: name.clone(),
+                                first: format!("stage.shadows[{first}]"),
+                            },
+                        );
+                    } else {
+                        ids.push(id);
+                    }
+                }
+                Err(p) => issues.push(at, p),
+            }
+        }
+        ids
+    });
+    Stage {
+        ground: st.ground,
+        shadows,
+    }
 }
 
 fn lookup(bones: &[Bone], name: &str) -> Result<BoneId, Problem> {

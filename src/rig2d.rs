@@ -374,6 +374,27 @@ impl Clip {
     }
 }
 
+/// Where a renderer puts the ground and what casts contact shadows: the file's `stage`.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Stage {
+    pub(crate) ground: Option<f32>,
+    pub(crate) shadows: Option<Vec<BoneId>>,
+}
+
+impl Stage {
+    /// The y of the ground line in world axes; `None`: the renderer finds the lowest point.
+    #[must_use]
+    pub fn ground(&self) -> Option<f32> {
+        self.ground
+    }
+    /// The bones that cast contact shadows; `None`: the renderer chooses (the bones without
+    /// children that reach the ground).
+    #[must_use]
+    pub fn shadows(&self) -> Option<&[BoneId]> {
+        self.shadows.as_deref()
+    }
+}
+
 /// A validated rig.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rig {
@@ -384,6 +405,7 @@ pub struct Rig {
     pub(crate) bones: Vec<Bone>,
     pub(crate) strokes: Vec<Stroke>,
     pub(crate) clips: Vec<Clip>,
+    pub(crate) stage: Stage,
 }
 
 impl Rig {
@@ -391,6 +413,11 @@ impl Rig {
     #[must_use]
     pub fn name(&self) -> Option<&str> {
         self.name.as_deref()
+    }
+    /// Where a renderer puts the ground and what casts shadows.
+    #[must_use]
+    pub fn stage(&self) -> &Stage {
+        &self.stage
     }
     /// Frames per second of every clip.
     #[must_use]

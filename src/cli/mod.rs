@@ -2,6 +2,8 @@
 
 mod common;
 mod inspect;
+pub mod output;
+mod render;
 
 use clap::{Parser, Subcommand};
 
@@ -27,6 +29,10 @@ enum Command {
     Validate(inspect::ValidateArgs),
     /// Print the bend of every bendable bone on every frame of a clip.
     Inspect(inspect::InspectArgs),
+    /// Render a clip's frames as PNG files: DIR/frame_0000.png, ...
+    Render(render::RenderArgs),
+    /// Render one frame of a clip as a PNG file.
+    Still(render::StillArgs),
 }
 
 /// Runs the parsed command line.
@@ -34,5 +40,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),
+        Command::Render(a) => render::render(&a),
+        Command::Still(a) => render::still(&a),
     }
 }

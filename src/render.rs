@@ -1,0 +1,181 @@
+//! Rasterizing with tiny-skia: a thin layer that paints a [`DeformedFrame`] through a
+//! world-to-pixel transform into a caller-owned pixmap, anti-aliased; and [`ClipRenderer`],
+//! which frames a whole clip (fit, or following the root), draws the stage (ground line,
+//! moving ticks, contact shadows) and the character, frame by frame.
+//!
+//! ```
+//! use toonbend::{Rig, SolveOptions};
+//! use toonbend::render::{ClipRenderer, RenderSettings, encode_png, PngCompression};
+//!
+//! let rig = Rig::from_json(r##"{
+//!   "format": "toonbend/1", "fps": 24,
+//!   "bones": [
+//!     { "name": "hip", "length": 1 },
+//!     { "name": "leg", "parent": "hip", "rotation": -90, "length": 40, "bend": { "front": 1 } }
+//!   ],
+//!   "strokes": [ { "name": "leg", "bones": ["leg"], "kind": "limb", "path": "M0,0 L40,0",
+//!                  "width": [8, 5], "fill": "#2f4b8f", "ink": "#1d1a1f" } ],
+//!   "clips": { "swing": { "frames": 8, "loop": true, "timelines": {
+//!     "leg": { "rotate": [ { "frame": 0, "value": -30 }, { "frame": 4, "value": 30 } ] } } } }
+//! }"##)?;
+//! let clip = rig.default_clip().unwrap();
+//! let settings = RenderSettings { width: 64, height: 64, ..RenderSettings::default() };
+//! let renderer = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings)?;
+//! let pixmap = renderer.frame_pixmap(3)?;
+//! let png = encode_png(&pixmap, PngCompression::default())?;
+//! assert_eq!(&png[1..4], b"PNG");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod clip;
+mod encode;
+mod stage;
+
+pub use clip::{ClipRenderer, Framing, RenderError, RenderSettings};
+pub use encode::{PngCompression, encode_png};
+pub use tiny_skia::{Pixmap, PixmapMut, Transform};
+
+use tiny_skia::{Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Stroke};
+
+use crate::geom::{Bounds, DeformedFrame, DeformedStroke, Polylines};
+use crate::rig2d::{Rgba, StrokeKind, YAxis};
+
+/// The world-to-pixel transform that centres `bounds` on a `width` x `height` canvas at the
+/// largest scale leaving `margin` (a fraction of the smaller side) free on every side, with y
+/// flipped when the rig's y is up.
+#[must_use]
+pub fn fit_transform(bounds: Bounds, width: u32, height: u32, margin: f32, y: YAxis) -> Transform {
+    let (w, h) = (width as f32, height as f32);
+    let m = margin.clamp(0.0, 0.45) * w.min(h);
+    let span = bounds.size().max(glam::Vec2::splat(1e-6));
+    let s = ((w - 2.0 * m).max(1.0) / span.x).min((h - 2.0 * m).max(1.0) / span.y);
+    let sy = if y == YAxis::Up { -s } else { s };
+    let c = bounds.centre();
+    Transform::from_row(s, 0.0, 0.0, sy, 0.5 * w - s * c.x, 0.5 * h - sy * c.y)
+}
+
+/// Paints every stroke of `frame` into `pixmap` through `transform` (world to pixels),
+/// anti-aliased, in the frame's drawing order. Nothing else is drawn: clear the pixmap first.
+///
+/// A limb paints its ink tube, then its fill tube over it, each as one path filled with the
+/// nonzero rule, so the ink shows as one outline around the union of its pieces; limbs that
+/// [join](DeformedStroke::joins_previous) are inked together, then filled together. A shape
+/// is filled, then inked along its outline (round joins and caps); a line is inked (its ink
+/// colour, or its fill colour when it has no ink).
+pub fn draw_frame(frame: &DeformedFrame, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+    let strokes = frame.strokes();
+    let mut i = 0;
+    while i < strokes.len() {
+        let group = 1 + strokes[i + 1..].iter().take_while(|s| s.joins_previous).count();
+        let group = &strokes[i..i + group];
+        if group.len() > 1 {
+            // One path per colour, so the pieces' union is anti-aliased once along its rim.
+            let first = &group[0].style;
+            if let Some(ink) = first.ink {
+                fill_all(group.iter().map(|s| &s.ink_body), ink, transform, pixmap);
+            }
+            if let Some(colour) = first.fill {
+                fill_all(group.iter().map(|s| &s.body), colour, transform, pixmap);
+            }
+        } else {
+            draw_stroke(&group[0], transform, pixmap);
+        }
+        i += group.len();
+    }
+}
+
+fn draw_limb(s: &DeformedStroke, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+    if let Some(colour) = s.style.ink {
+        fill(&s.ink_body, colour, transform, pixmap);
+    }
+    if let Some(colour) = s.style.fill {
+        fill(&s.body, colour, transform, pixmap);
+    }
+}
+
+fn draw_stroke(s: &DeformedStroke, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+    let style = &s.style;
+    match s.kind {
+        StrokeKind::Limb => draw_limb(s, transform, pixmap),
+        StrokeKind::Shape => {
+            if let Some(colour) = style.fill {
+                fill(&s.centreline, colour, transform, pixmap);
+            }
+            if let Some(ink) = style.ink {
+                line(&s.centreline, ink, style.ink_width, transform, pixmap);
+            }
+        }
+        StrokeKind::Line => {
+            if let Some(colour) = style.ink.or(style.fill) {
+                line(&s.centreline, colour, style.ink_width, transform, pixmap);
+            }
+        }
+    }
+}
+
+/// An anti-aliased solid paint.
+#[must_use]
+pub fn paint(colour: Rgba) -> Paint<'static> {
+    let mut p = Paint::default();
+    p.set_color(Color::from_rgba8(colour.r, colour.g, colour.b, colour.a));
+    p.anti_alias = true;
+    p
+}
+
+/// The runs of `lines` as one tiny-skia path (closed runs closed); `None` when empty.
+#[must_use]
+pub fn path_of(lines: &Polylines) -> Option<tiny_skia::Path> {
+    path_of_all(std::iter::once(lines))
+}
+
+fn path_of_all<'a>(all: impl Iterator<Item = &'a Polylines> + Clone) -> Option<tiny_skia::Path> {
+    let (runs, points) = all
+        .clone()
+        .fold((0, 0), |(r, p), l| (r + l.run_count(), p + l.points().len()));
+    let mut pb = PathBuilder::with_capacity(runs * 2 + points, points);
+    for lines in all {
+        for (run, closed) in lines.runs() {
+            let Some((first, rest)) = run.split_first() else {
+                continue;
+            };
+            pb.move_to(first.x, first.y);
+            for p in rest {
+                pb.line_to(p.x, p.y);
+            }
+            if closed {
+                pb.close();
+            }
+        }
+    }
+    pb.finish()
+}
+
+fn fill(lines: &Polylines, colour: Rgba, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+    fill_all(std::iter::once(lines), colour, transform, pixmap);
+}
+
+fn fill_all<'a>(
+    all: impl Iterator<Item = &'a Polylines> + Clone,
+    colour: Rgba,
+    transform: Transform,
+    pixmap: &mut PixmapMut<'_>,
+) {
+    if let Some(path) = path_of_all(all) {
+        pixmap.fill_path(&path, &paint(colour), FillRule::Winding, transform, None);
+    }
+}
+
+fn line(lines: &Polylines, colour: Rgba, width: f32, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+    if width <= 0.0 || width.is_nan() {
+        return;
+    }
+    if let Some(path) = path_of(lines) {
+        let stroke = Stroke {
+            width,
+            line_cap: LineCap::Round,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        pixmap.stroke_path(&path, &paint(colour), &stroke, transform, None);
+    }
+}
