@@ -115,6 +115,8 @@ pub mod geom;
 pub mod line_of_action;
 pub mod load;
 pub mod realtime;
+#[cfg(feature = "render")]
+pub mod render;
 pub mod rig2d;
 pub mod sbend;
 pub mod solve;

@@ -15,6 +15,7 @@ mod json;
 mod limits;
 pub mod ranges;
 mod skeleton;
+mod stage;
 mod strokes;
 
 pub use limits::Limits;
@@ -106,6 +107,7 @@ fn build(file: crate::format::RigFile, limits: &Limits) -> Result<Rig, RigError>
     let index = skeleton::BoneIndex::new(&bones);
     let strokes = strokes::convert_strokes(&file, &bones, &index, limits, &mut issues);
     let clips = clips::convert_clips(&file, &index, &mut issues);
+    let stage = stage::convert_stage(&file, &index, &mut issues);
     issues.into_result()?;
     Ok(Rig {
         name: file.name,
@@ -118,6 +120,7 @@ fn build(file: crate::format::RigFile, limits: &Limits) -> Result<Rig, RigError>
         bones,
         strokes,
         clips,
+        stage,
     })
 }
 

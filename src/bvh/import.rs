@@ -240,6 +240,7 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
             },
         )]),
         limits: limits_for(segs.len(), keys, frames),
+        stage: None,
     };
     let report = ImportReport {
         right,

@@ -4,7 +4,9 @@ mod common;
 mod curves;
 mod import_bvh;
 mod inspect;
-mod output;
+
+pub mod output;
+mod render;
 
 use clap::{Parser, Subcommand};
 
@@ -43,6 +45,10 @@ enum Command {
     Curves(curves::CurvesArgs),
     /// Import a BVH motion capture as a rig: projected onto a plane, limbs found by name.
     ImportBvh(import_bvh::ImportBvhArgs),
+    /// Render a clip's frames as PNG files: DIR/frame_0000.png, ...
+    Render(render::RenderArgs),
+    /// Render one frame of a clip as a PNG file.
+    Still(render::StillArgs),
 }
 
 /// Runs the parsed command line.
@@ -57,5 +63,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Inspect(a) => inspect::inspect(&a),
         Command::Curves(a) => curves::curves(&a),
         Command::ImportBvh(a) => import_bvh::import_bvh(&a),
+        Command::Render(a) => render::render(&a),
+        Command::Still(a) => render::still(&a),
     }
 }
