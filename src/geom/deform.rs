@@ -149,11 +149,19 @@ impl PreparedRig {
             o.ink_body.clear();
             out.arc.clear();
             let chain = ChainMap::new(deformers, &s.bones, &s.starts);
+            // A limb's outline is offset from its centreline, where a chord's error grows by
+            // (R + h) / R on the outside of a bend of radius R: half the tolerance keeps the
+            // outline within it down to R = h.
+            let flat_tol = if s.kind == StrokeKind::Limb {
+                0.5 * tolerance
+            } else {
+                tolerance
+            };
             flatten_mapped(
                 &s.path,
                 s.max_abs_y,
                 &chain,
-                tolerance,
+                flat_tol,
                 FlatSink {
                     lines: &mut o.centreline,
                     arc: &mut out.arc,

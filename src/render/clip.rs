@@ -75,7 +75,8 @@ pub enum Framing {
     Auto,
     /// One fixed view holding the character on every frame of the clip.
     Fit,
-    /// The camera moves with the root bone's x (never its y, so the ground stays put), at one
+    /// The camera moves with the x of the root (the rig's first bone; never its y, so the
+    /// ground stays put), at one
     /// scale that holds the character on every frame: a travelling walk stays in frame while
     /// the ground's tick marks slide under it.
     Follow,
@@ -289,7 +290,9 @@ impl<'r> ClipRenderer<'r> {
             Framing::Follow => true,
             Framing::Auto => travel > 0.25 * rel.size().max_element(),
         };
-        let height = abs.size().y.max(rel.size().x.min(abs.size().x)).max(1e-3);
+        // The character's size, for line weights, tick spacing and what counts as touching
+        // the ground: its height, or half its width for a character lying down.
+        let height = abs.size().y.max(0.5 * rel.size().x).max(1e-3);
         let casters = match rig.stage().shadows() {
             Some(bones) => bones.iter().map(|&b| Caster::new(rig, b)).collect(),
             None => leaves

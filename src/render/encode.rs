@@ -68,3 +68,48 @@ pub fn encode_png(pixmap: &Pixmap, compression: PngCompression) -> Result<Vec<u8
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn decode(bytes: &[u8]) -> (png::ColorType, Vec<u8>) {
+        let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+            .read_info()
+            .unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        buf.truncate(info.buffer_size());
+        (info.color_type, buf)
+    }
+
+    #[test]
+    fn an_opaque_pixmap_is_rgb_and_a_translucent_one_rgba_demultiplied() {
+        let mut p = Pixmap::new(3, 2).unwrap();
+        p.fill(tiny_skia::Color::from_rgba8(10, 200, 30, 255));
+        let (kind, data) = decode(&encode_png(&p, PngCompression::Fast).unwrap());
+        assert_eq!(kind, png::ColorType::Rgb);
+        assert_eq!(&data[..3], &[10, 200, 30]);
+        assert_eq!(data.len(), 3 * 2 * 3);
+
+        p.fill(tiny_skia::Color::from_rgba8(200, 100, 0, 128));
+        let (kind, data) = decode(&encode_png(&p, PngCompression::High).unwrap());
+        assert_eq!(kind, png::ColorType::Rgba);
+        assert_eq!(data[3], 128);
+        assert!(
+            data[0].abs_diff(200) <= 1 && data[1].abs_diff(100) <= 1,
+            "{:?}",
+            &data[..4]
+        );
+    }
+
+    #[test]
+    fn the_same_pixels_give_the_same_bytes() {
+        let mut p = Pixmap::new(16, 16).unwrap();
+        p.fill(tiny_skia::Color::from_rgba8(1, 2, 3, 255));
+        assert_eq!(
+            encode_png(&p, PngCompression::Fast).unwrap(),
+            encode_png(&p.clone(), PngCompression::Fast).unwrap()
+        );
+    }
+}
