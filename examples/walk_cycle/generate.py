@@ -522,7 +522,7 @@ def rig():
         "name": "walker",
         "fps": FPS,
         "y": "up",
-        "bend": {"b_max_deg": 45, "v_max": 260, "alpha_deg": 30, "smoothing": "paper", "motion_space": "world"},
+        "bend": {"b_max_deg": 90, "v_max": 220, "alpha_deg": 30, "smoothing": "paper", "motion_space": "world"},
         "bones": bones(),
         "strokes": strokes(),
         "clips": {"walk": walk_clip(), "run": run_clip(), "throw": throw_clip()},

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use toonbend::figure::{CurvePlot, FigureError, plot_curves_png};
 
 use super::common::bad_input;
-use super::output::{check_extension, check_output, write_file};
+use super::output::{Size, check_extension, check_output, parse_size, write_file};
 
 /// `toonbend curves -o FILE.png`.
 #[derive(Debug, clap::Args)]
@@ -15,7 +15,7 @@ pub struct CurvesArgs {
     output: PathBuf,
     /// Image size in pixels.
     #[arg(long, value_name = "WxH", default_value = "1200x900", value_parser = parse_size)]
-    size: (u32, u32),
+    size: Size,
     /// Replace the output file if it exists.
     #[arg(long)]
     force: bool,
@@ -30,21 +30,6 @@ pub struct CurvesArgs {
     phi: f32,
 }
 
-/// Parses `WIDTHxHEIGHT`, as `1200x900`.
-pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("expected WIDTHxHEIGHT such as 1200x900, found \"{s}\""))?;
-    let side = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .ok()
-            .filter(|&n| n > 0)
-            .ok_or_else(|| format!("expected WIDTHxHEIGHT with whole numbers above 0, found \"{s}\""))
-    };
-    Ok((side(w)?, side(h)?))
-}
-
 pub fn curves(a: &CurvesArgs) -> anyhow::Result<()> {
     check_extension(&a.output, "png")?;
     check_output(&a.output, a.force)?;
@@ -56,8 +41,8 @@ pub fn curves(a: &CurvesArgs) -> anyhow::Result<()> {
         }
     }
     let plot = CurvePlot {
-        width: a.size.0,
-        height: a.size.1,
+        width: a.size.width,
+        height: a.size.height,
         alpha_deg: a.alpha,
         phi_deg: a.phi,
         curves: if a.all_curves {
@@ -74,19 +59,4 @@ pub fn curves(a: &CurvesArgs) -> anyhow::Result<()> {
     write_file(&a.output, &png, a.force)?;
     eprintln!("wrote {}", a.output.display());
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::parse_size;
-
-    #[test]
-    fn sizes_parse_and_bad_ones_say_what_was_expected() {
-        assert_eq!(parse_size("1200x900"), Ok((1200, 900)));
-        assert_eq!(parse_size("64X48"), Ok((64, 48)));
-        for bad in ["1200", "0x10", "axb", "12x", "-3x4"] {
-            let e = parse_size(bad).unwrap_err();
-            assert!(e.contains("WIDTHxHEIGHT") && e.contains(bad), "{e}");
-        }
-    }
 }

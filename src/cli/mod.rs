@@ -2,6 +2,7 @@
 
 mod common;
 mod curves;
+mod figures;
 mod import_bvh;
 mod inspect;
 
@@ -41,6 +42,12 @@ enum Command {
     Validate(inspect::ValidateArgs),
     /// Print the bend of every bendable bone on every frame of a clip.
     Inspect(inspect::InspectArgs),
+    /// The paper's Figure 3: a cycle straight above the same cycle bent (and a GIF of both).
+    Compare(figures::CompareArgs),
+    /// The paper's Figure 9: one frame at several largest bends, side by side.
+    Sweep(figures::SweepArgs),
+    /// Write the walk comparison and the paper's other figures from the built-in walker.
+    Demo(figures::DemoArgs),
     /// Plot the bend interpolation curve against the direction of motion (the paper's Figure 8).
     Curves(curves::CurvesArgs),
     /// Import a BVH motion capture as a rig: projected onto a plane, limbs found by name.
@@ -62,6 +69,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),
         Command::Curves(a) => curves::curves(&a),
+        Command::Compare(a) => figures::compare(&a),
+        Command::Sweep(a) => figures::sweep(&a),
+        Command::Demo(a) => figures::demo(&a),
         Command::ImportBvh(a) => import_bvh::import_bvh(&a),
         Command::Render(a) => render::render(&a),
         Command::Still(a) => render::still(&a),

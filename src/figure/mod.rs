@@ -7,6 +7,7 @@
 //! with plain rectangles and the renderer is tested on its own.
 
 pub mod anim_out;
+pub mod comparison;
 pub mod curves;
 mod curves_plot;
 pub mod encode;
@@ -16,6 +17,7 @@ pub mod side_by_side;
 pub mod text;
 
 pub use anim_out::{ApngWriter, FrameDelays, GifOptions, GifWriter};
+pub use comparison::{bmax_sweep, comparison_gif, comparison_sheet, cycle_frames};
 pub use curves::{CurvePlot, CurveSeries, plot_curves_png, plot_curves_rgb};
 pub use encode::{encode_png, encode_png_rgb};
 pub use palette::{Palette, PaletteBuilder, PaletteMapper};
@@ -83,6 +85,9 @@ pub enum FigureError {
     /// Writing the output failed.
     #[error(transparent)]
     Io(#[from] std::io::Error),
+    /// A frame of the character did not render.
+    #[error(transparent)]
+    Render(#[from] crate::render::RenderError),
 }
 
 /// A new pixmap, or [`FigureError::BadSize`] when a side is zero or the area overflows.

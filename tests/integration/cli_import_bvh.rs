@@ -1,27 +1,9 @@
 //! `toonbend import-bvh` on the command line: output that validates, no overwrite without
 //! `--force`, bad input named with its line and exit code 2.
 
-#![cfg(feature = "cli")]
+use std::path::Path;
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-use crate::support::root;
-
-fn toonbend(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toonbend"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-/// A fresh directory for one test's files.
-fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("toonbend-{test}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use crate::support::{root, scratch, toonbend};
 
 fn bvh(name: &str) -> String {
     root().join("tests/data/bvh").join(name).display().to_string()

@@ -1,24 +1,8 @@
 //! The `render` and `still` commands, run as a user would.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
-use crate::support::root;
-
-fn toonbend(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toonbend"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-/// A fresh directory under the target dir for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = root().join("target/cli-tests").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use crate::support::{root, scratch, toonbend};
 
 fn leg() -> String {
     root().join("tests/data/leg.json").display().to_string()

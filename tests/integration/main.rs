@@ -1,20 +1,31 @@
-//! Integration tests: one binary, one module per area.
+//! Integration tests: one binary, one module per area. Modules that need the renderer or
+//! the binary are built with those features only, so the lean build tests the rest.
 
 #[cfg(feature = "cli")]
 mod bad_inputs;
 mod bend_vectors;
 mod bvh_import;
+#[cfg(feature = "cli")]
+mod cli_figures;
+#[cfg(feature = "cli")]
 mod cli_import_bvh;
+#[cfg(feature = "cli")]
 mod cli_render;
+#[cfg(feature = "cli")]
 mod curves_cli;
 mod format_doc;
+#[cfg(feature = "render")]
 mod framing;
+#[cfg(feature = "render")]
 mod golden;
 mod hyper_blend;
+#[cfg(feature = "render")]
 mod joints;
 mod line_of_action;
 mod properties;
 mod realtime;
+#[cfg(feature = "schema")]
 mod schema;
+#[cfg(feature = "render")]
 mod stage;
 mod support;

@@ -1,0 +1,147 @@
+//! `compare`, `sweep` and `demo`: the paper's figures written as a new user would.
+
+use std::path::Path;
+
+use tiny_skia::Pixmap;
+use toonbend::render::{ClipRenderer, RenderSettings};
+use toonbend::{Rig, SolveOptions};
+
+use crate::support::{root, scratch, toonbend};
+
+fn png_size(path: &Path) -> (u32, u32) {
+    let img = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    (img.width(), img.height())
+}
+
+fn gif_frames(path: &Path) -> usize {
+    let file = std::fs::File::open(path).unwrap();
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::Indexed);
+    let mut decoder = options.read_info(file).unwrap();
+    let mut n = 0;
+    while decoder.read_next_frame().unwrap().is_some() {
+        n += 1;
+    }
+    n
+}
+
+const DEMO_FILES: [&str; 5] = [
+    "walk_compare.png",
+    "walk_compare.gif",
+    "run_compare.png",
+    "bend_curves.png",
+    "bmax_sweep.png",
+];
+
+#[test]
+fn demo_writes_the_five_figures_and_will_not_overwrite_them() {
+    let dir = scratch("demo").join("out");
+    let out = dir.display().to_string();
+    let first = toonbend(&["demo", "--out", &out]);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let said = String::from_utf8_lossy(&first.stdout);
+    for name in DEMO_FILES {
+        assert!(dir.join(name).is_file(), "{name} written");
+        assert!(said.contains(name), "demo says it wrote {name}");
+    }
+    let (w, h) = png_size(&dir.join("walk_compare.png"));
+    assert!(w > 2 * h, "walk_compare.png is a wide strip: {w}x{h}");
+    let walker =
+        Rig::from_json(&std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap())
+            .unwrap();
+    let walk_frames = walker.clip(walker.clip_id("walk").unwrap()).frames() as usize;
+    assert_eq!(
+        gif_frames(&dir.join("walk_compare.gif")),
+        walk_frames,
+        "one GIF frame per clip frame"
+    );
+
+    let before = std::fs::read(dir.join("bend_curves.png")).unwrap();
+    let again = toonbend(&["demo", "--out", &out]);
+    assert_eq!(again.status.code(), Some(2), "a second run is refused");
+    assert!(String::from_utf8_lossy(&again.stderr).contains("--force"));
+    assert_eq!(std::fs::read(dir.join("bend_curves.png")).unwrap(), before);
+    let forced = toonbend(&["demo", "--out", &out, "--force"]);
+    assert!(forced.status.success());
+}
+
+#[test]
+fn compare_writes_a_sheet_of_the_cells_asked_and_a_gif() {
+    let dir = scratch("compare");
+    let (png, gif) = (dir.join("c.png"), dir.join("c.gif"));
+    let out = toonbend(&[
+        "compare",
+        "builtin:walker",
+        "--clip",
+        "run",
+        "-o",
+        &png.display().to_string(),
+        "--gif",
+        &gif.display().to_string(),
+        "--count",
+        "4",
+        "--size",
+        "100x130",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (w, h) = png_size(&png);
+    assert!(
+        w >= 4 * 100 && h >= 2 * 130,
+        "four cells of 100x130 in two rows fit: {w}x{h}"
+    );
+    assert_eq!(gif_frames(&gif), 16, "the run has 16 frames");
+}
+
+#[test]
+fn sweep_refuses_a_frame_outside_the_clip_and_writes_nothing() {
+    let dir = scratch("sweep_bad");
+    let png = dir.join("s.png");
+    let out = toonbend(&[
+        "sweep",
+        "builtin:walker",
+        "--frame",
+        "28",
+        "-o",
+        &png.display().to_string(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("outside clip"));
+    assert!(!png.exists());
+}
+
+/// Pixels that differ between two pixmaps of one size.
+fn differing(a: &Pixmap, b: &Pixmap) -> usize {
+    a.pixels().iter().zip(b.pixels()).filter(|(p, q)| p != q).count()
+}
+
+#[test]
+fn a_larger_b_max_moves_more_of_the_picture() {
+    let rig =
+        Rig::from_json(&std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap())
+            .unwrap();
+    let walk = rig.clip_id("walk").unwrap();
+    let settings = RenderSettings::cell(200, 260);
+    let frame = |b_max: f32| {
+        let options = SolveOptions {
+            b_max: Some(b_max.to_radians()),
+            ..SolveOptions::default()
+        };
+        ClipRenderer::new(&rig, walk, &options, &settings)
+            .unwrap()
+            .frame_pixmap(16)
+            .unwrap()
+    };
+    let straight = frame(0.0);
+    let moved: Vec<usize> = [15.0, 30.0, 60.0]
+        .iter()
+        .map(|&b| differing(&straight, &frame(b)))
+        .collect();
+    assert!(
+        moved[0] > 0 && moved[0] < moved[1] && moved[1] < moved[2],
+        "{moved:?}"
+    );
+}
