@@ -292,6 +292,6 @@ pub fn demo(a: &DemoArgs) -> anyhow::Result<()> {
     write_file(&path(DEMO_FILES[3]), &curves, a.force)?;
     println!("wrote {}", path(DEMO_FILES[3]).display());
     let frame = liveliest_frame(&rig, walk);
-    jobs(walk).sweep(&path(DEMO_FILES[4]), frame, &[0.0, 15.0, 30.0, 60.0], None)?;
+    jobs(walk).sweep(&path(DEMO_FILES[4]), frame, &[0.0, 30.0, 60.0, 120.0], None)?;
     Ok(())
 }
