@@ -10,14 +10,61 @@ use crate::format::{self, RigFile};
 #[derive(Deserialize)]
 struct Tag {
     #[serde(default)]
-    format: Option<serde_json::Value>,
+    format: FormatTag,
+}
+
+/// The tag if it is a string; any other value is skipped, not stored (an array of a million
+/// numbers would otherwise become a JSON tree of a million nodes).
+#[derive(Default)]
+struct FormatTag(Option<String>);
+
+impl<'de> Deserialize<'de> for FormatTag {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = FormatTag;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("any value")
+            }
+            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<FormatTag, E> {
+                Ok(FormatTag(Some(s.to_string())))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<FormatTag, A::Error> {
+                while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {}
+                Ok(FormatTag(None))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<FormatTag, A::Error> {
+                while map
+                    .next_entry::<serde::de::IgnoredAny, serde::de::IgnoredAny>()?
+                    .is_some()
+                {}
+                Ok(FormatTag(None))
+            }
+            fn visit_bool<E>(self, _: bool) -> Result<FormatTag, E> {
+                Ok(FormatTag(None))
+            }
+            fn visit_i64<E>(self, _: i64) -> Result<FormatTag, E> {
+                Ok(FormatTag(None))
+            }
+            fn visit_u64<E>(self, _: u64) -> Result<FormatTag, E> {
+                Ok(FormatTag(None))
+            }
+            fn visit_f64<E>(self, _: f64) -> Result<FormatTag, E> {
+                Ok(FormatTag(None))
+            }
+            fn visit_unit<E>(self) -> Result<FormatTag, E> {
+                Ok(FormatTag(None))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 pub(super) fn parse_file(text: &str) -> Result<RigFile, RigError> {
     // The format tag first, so that a file of another version gets that message and not a
     // list of fields it does not know.
     if let Ok(Tag {
-        format: Some(serde_json::Value::String(tag)),
+        format: FormatTag(Some(tag)),
     }) = serde_json::from_str::<Tag>(text)
         && !format::KNOWN_FORMATS.contains(&tag.as_str())
     {

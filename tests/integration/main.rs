@@ -4,4 +4,6 @@
 mod bad_inputs;
 mod bend_vectors;
 mod properties;
+mod regressions;
+mod rig_properties;
 mod support;
