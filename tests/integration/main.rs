@@ -28,4 +28,6 @@ mod realtime;
 mod schema;
 #[cfg(feature = "render")]
 mod stage;
+mod regressions;
+mod rig_properties;
 mod support;
