@@ -79,7 +79,8 @@
 //! - [`bvh`]: motion capture read, projected onto a plane and written as a rig.
 //! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends).
 //! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), and `figure`
-//!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output).
+//!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output),
+//!   and `export` (frames as SVG documents that overlay the PNG frames, or as JSON geometry).
 //!
 //! ## Features
 //! - `render` (default): stroke geometry, rasterizing, PNG/GIF encoding, figures.
@@ -107,6 +108,8 @@ pub mod anim;
 pub mod bend;
 pub mod bvh;
 pub mod error;
+#[cfg(feature = "render")]
+pub mod export;
 #[cfg(feature = "render")]
 pub mod figure;
 pub mod format;

@@ -29,7 +29,7 @@
 
 mod clip;
 mod encode;
-mod stage;
+pub(crate) mod stage;
 
 pub use clip::{ClipRenderer, Framing, RenderError, RenderSettings};
 pub use encode::{PngCompression, encode_png};

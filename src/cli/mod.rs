@@ -2,6 +2,7 @@
 
 mod common;
 mod curves;
+mod export;
 mod import_bvh;
 mod inspect;
 
@@ -49,6 +50,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Render one frame of a clip as a PNG file.
     Still(render::StillArgs),
+    /// Export a clip's bent frames as SVG documents or JSON geometry: DIR/frame_0000.svg, ...
+    Export(export::ExportArgs),
 }
 
 /// Runs the parsed command line.
@@ -65,5 +68,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::ImportBvh(a) => import_bvh::import_bvh(&a),
         Command::Render(a) => render::render(&a),
         Command::Still(a) => render::still(&a),
+        Command::Export(a) => export::export(&a),
     }
 }

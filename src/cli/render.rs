@@ -7,7 +7,7 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use toonbend::render::{ClipRenderer, Framing, PngCompression, RenderSettings, encode_png};
-use toonbend::{Rig, SolveOptions};
+use toonbend::{ClipId, Rig, SolveOptions};
 
 use super::common::{BendFlags, bad_input, choose_clip, load_rig};
 use super::output::{FrameRange, Size, atomic_write, check_out_dir, check_output, create_out_dir};
@@ -57,9 +57,9 @@ pub struct StillArgs {
     force: bool,
 }
 
-/// What both commands share: the bends and the canvas.
+/// What the commands that draw share: the bends and the canvas.
 #[derive(Debug, clap::Args)]
-struct LookArgs {
+pub(super) struct LookArgs {
     /// Draw every bone straight (every bend 0).
     #[arg(long)]
     straight: bool,
@@ -81,13 +81,13 @@ enum FramingArg {
 }
 
 impl LookArgs {
-    fn options(&self) -> anyhow::Result<SolveOptions> {
+    pub(super) fn options(&self) -> anyhow::Result<SolveOptions> {
         let mut options = self.bend.options()?;
         options.straight = self.straight;
         Ok(options)
     }
 
-    fn settings(&self) -> anyhow::Result<RenderSettings> {
+    pub(super) fn settings(&self) -> anyhow::Result<RenderSettings> {
         let settings = RenderSettings {
             width: self.size.width,
             height: self.size.height,
@@ -106,11 +106,35 @@ impl LookArgs {
 /// The file name of a frame: four digits at least, more for clips that need them, so the
 /// names of any range are the names of the full render.
 fn frame_name(frame: usize, frames: usize) -> String {
-    let digits = frames.saturating_sub(1).to_string().len().max(4);
-    format!("frame_{frame:0digits$}.png")
+    frame_file(frame, frames, "png")
 }
 
-fn renderer<'r>(
+/// [`frame_name`] with another extension.
+pub(super) fn frame_file(frame: usize, frames: usize, ext: &str) -> String {
+    let digits = frames.saturating_sub(1).to_string().len().max(4);
+    format!("frame_{frame:0digits$}.{ext}")
+}
+
+/// The frames `--frames` asks for (all by default), checked against the clip.
+pub(super) fn frame_range(rig: &Rig, clip: ClipId, asked: Option<FrameRange>) -> anyhow::Result<FrameRange> {
+    let frames = rig.clip(clip).frames() as usize;
+    let range = asked.unwrap_or(FrameRange {
+        first: 0,
+        last: frames - 1,
+    });
+    if range.last >= frames {
+        return Err(bad_input(format!(
+            "--frames {}..{}: the clip \"{}\" has frames 0 to {}",
+            range.first,
+            range.last,
+            rig.clip(clip).name(),
+            frames - 1
+        )));
+    }
+    Ok(range)
+}
+
+pub(super) fn renderer<'r>(
     rig: &'r Rig,
     rig_path: &Path,
     clip: Option<&str>,
@@ -128,19 +152,7 @@ pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
     // Every check comes before the first byte is written.
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
     let frames = rig.clip(clip).frames() as usize;
-    let range = a.frames.unwrap_or(FrameRange {
-        first: 0,
-        last: frames - 1,
-    });
-    if range.last >= frames {
-        return Err(bad_input(format!(
-            "--frames {}..{}: the clip \"{}\" has frames 0 to {}",
-            range.first,
-            range.last,
-            rig.clip(clip).name(),
-            frames - 1
-        )));
-    }
+    let range = frame_range(&rig, clip, a.frames)?;
     a.look.options()?;
     a.look.settings()?;
     check_out_dir(&a.out, a.force)?;

@@ -199,6 +199,7 @@ pub struct ClipRenderer<'r> {
     bends: ClipBends,
     prepared: PreparedRig,
     settings: RenderSettings,
+    options: SolveOptions,
     scale: f32,
     /// The world point at the canvas centre (x relative to the root's x when following).
     centre: Vec2,
@@ -325,6 +326,7 @@ impl<'r> ClipRenderer<'r> {
             bends,
             prepared,
             settings: *settings,
+            options: *options,
             scale,
             centre: view.centre(),
             follow,
@@ -355,6 +357,23 @@ impl<'r> ClipRenderer<'r> {
     #[must_use]
     pub fn settings(&self) -> &RenderSettings {
         &self.settings
+    }
+
+    /// The rig drawn.
+    #[must_use]
+    pub fn rig(&self) -> &'r Rig {
+        self.rig
+    }
+
+    /// The options the clip was solved with.
+    #[must_use]
+    pub fn options(&self) -> &SolveOptions {
+        &self.options
+    }
+
+    /// The stage (ground, ticks, shadow casters) fixed for the clip.
+    pub(crate) fn stage(&self) -> &StagePlan {
+        &self.stage
     }
 
     /// Pixels per rig unit.

@@ -12,7 +12,7 @@ use crate::geom::DeformedFrame;
 use crate::rig2d::{BoneId, Rgba, Rig};
 
 /// The shadow's colour at its centre: a warm dark brown, a third opaque.
-const SHADOW: (u8, u8, u8, f32) = (72, 54, 38, 0.34);
+pub(crate) const SHADOW: (u8, u8, u8, f32) = (72, 54, 38, 0.34);
 
 /// The stage of one clip, fixed when the renderer is built.
 #[derive(Clone, Debug)]
@@ -86,18 +86,29 @@ impl Caster {
     }
 }
 
-/// Draws the ground line across the canvas and its tick marks, through `transform`.
-pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, pixmap: &mut PixmapMut<'_>) {
-    let (w, h) = (pixmap.width() as f32, pixmap.height() as f32);
+/// The ground line and its tick marks on a canvas, in pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct GroundMarks {
+    /// The line's y.
+    pub y: f32,
+    /// The line's and the ticks' weight.
+    pub weight: f32,
+    /// Each tick as a segment, drawn with round caps.
+    pub ticks: Vec<(Point, Point)>,
+}
+
+/// Where the ground line and its ticks fall on a `width` x `height` canvas through `transform`.
+pub(crate) fn ground_marks(plan: &StagePlan, transform: Transform, width: f32, height: f32) -> GroundMarks {
+    let (w, h) = (width, height);
     let scale = transform.sx.abs();
     let mut at = Point::from_xy(0.0, plan.ground);
     transform.map_point(&mut at);
     let gy = at.y;
-    let weight = (plan.height * scale * 0.008).max(1.0);
-    let paint = super::paint(colour);
-    if let Some(r) = Rect::from_ltrb(0.0, gy - 0.5 * weight, w, gy + 0.5 * weight) {
-        pixmap.fill_rect(r, &paint, Transform::identity(), None);
-    }
+    let mut marks = GroundMarks {
+        y: gy,
+        weight: (plan.height * scale * 0.008).max(1.0),
+        ticks: Vec::new(),
+    };
     // Ticks at multiples of the spacing in world x, so they slide under a followed walker.
     let inverse = transform.invert().unwrap_or_default();
     let (mut left, mut right) = (Point::from_xy(0.0, gy), Point::from_xy(w, gy));
@@ -106,11 +117,10 @@ pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, 
     let (x0, x1) = (left.x.min(right.x), left.x.max(right.x));
     let spacing = plan.spacing;
     if spacing <= 0.0 || spacing.is_nan() || ((x1 - x0) / spacing) > 10_000.0 {
-        return;
+        return marks;
     }
     let depth = (plan.height * scale * 0.035).max(2.0);
     let lean = 0.6 * depth;
-    let mut pb = PathBuilder::new();
     let first = (x0 / spacing).floor() as i64 - 1;
     let last = (x1 / spacing).ceil() as i64 + 1;
     for k in first..=last {
@@ -120,8 +130,27 @@ pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, 
             continue;
         }
         // A short hatch below the line, leaning back like a cartoon's ground marks.
-        pb.move_to(p.x, gy);
-        pb.line_to(p.x - lean, (gy + depth).min(h + depth));
+        marks.ticks.push((
+            Point::from_xy(p.x, gy),
+            Point::from_xy(p.x - lean, (gy + depth).min(h + depth)),
+        ));
+    }
+    marks
+}
+
+/// Draws the ground line across the canvas and its tick marks, through `transform`.
+pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+    let (w, h) = (pixmap.width() as f32, pixmap.height() as f32);
+    let marks = ground_marks(plan, transform, w, h);
+    let paint = super::paint(colour);
+    let (gy, weight) = (marks.y, marks.weight);
+    if let Some(r) = Rect::from_ltrb(0.0, gy - 0.5 * weight, w, gy + 0.5 * weight) {
+        pixmap.fill_rect(r, &paint, Transform::identity(), None);
+    }
+    let mut pb = PathBuilder::new();
+    for (a, b) in &marks.ticks {
+        pb.move_to(a.x, a.y);
+        pb.line_to(b.x, b.y);
     }
     if let Some(path) = pb.finish() {
         let stroke = tiny_skia::Stroke {
@@ -133,15 +162,30 @@ pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, 
     }
 }
 
-/// Draws a soft elliptical shadow on the ground under each caster.
-pub(crate) fn draw_shadows(
+/// A contact shadow on a canvas, in pixels: an ellipse filled with [`SHADOW`] fading out
+/// through [`SHADOW_STOPS`], its opacity scaled by `alpha`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ShadowOval {
+    pub cx: f32,
+    pub cy: f32,
+    pub rx: f32,
+    pub ry: f32,
+    pub alpha: f32,
+}
+
+/// The radial stops of a shadow: offset from the centre (0) to the rim (1), and the factor
+/// on the shadow's opacity there.
+pub(crate) const SHADOW_STOPS: [(f32, f32); 3] = [(0.0, 1.0), (0.55, 0.75), (1.0, 0.0)];
+
+/// The contact shadows of one frame on the canvas through `transform`.
+pub(crate) fn shadow_ovals(
     plan: &StagePlan,
     frame: &DeformedFrame,
     pose: &Pose,
     transform: Transform,
-    pixmap: &mut PixmapMut<'_>,
-) {
+) -> Vec<ShadowOval> {
     let scale = transform.sx.abs();
+    let mut out = Vec::with_capacity(plan.casters.len());
     for c in &plan.casters {
         let f = c.measure(frame, pose, plan.up);
         let Some((centre, rx, ry, alpha)) = shadow_shape(plan, f) else {
@@ -150,23 +194,42 @@ pub(crate) fn draw_shadows(
         let mut p = Point::from_xy(centre, plan.ground);
         transform.map_point(&mut p);
         let (rx, ry) = (rx * scale, ry * scale);
-        if !(rx >= 0.5 && ry >= 0.25) {
-            continue;
+        if rx >= 0.5 && ry >= 0.25 {
+            out.push(ShadowOval {
+                cx: p.x,
+                cy: p.y,
+                rx,
+                ry,
+                alpha,
+            });
         }
+    }
+    out
+}
+
+/// Draws a soft elliptical shadow on the ground under each caster.
+pub(crate) fn draw_shadows(
+    plan: &StagePlan,
+    frame: &DeformedFrame,
+    pose: &Pose,
+    transform: Transform,
+    pixmap: &mut PixmapMut<'_>,
+) {
+    for o in shadow_ovals(plan, frame, pose, transform) {
         let (r, g, b, a) = SHADOW;
         let colour = |k: f32| {
             Color::from_rgba(
                 r as f32 / 255.0,
                 g as f32 / 255.0,
                 b as f32 / 255.0,
-                a * alpha * k,
+                a * o.alpha * k,
             )
+            .unwrap_or(Color::TRANSPARENT)
         };
-        let stops = vec![
-            GradientStop::new(0.0, colour(1.0).unwrap_or(Color::TRANSPARENT)),
-            GradientStop::new(0.55, colour(0.75).unwrap_or(Color::TRANSPARENT)),
-            GradientStop::new(1.0, colour(0.0).unwrap_or(Color::TRANSPARENT)),
-        ];
+        let stops = SHADOW_STOPS
+            .iter()
+            .map(|&(at, k)| GradientStop::new(at, colour(k)))
+            .collect();
         let Some(shader) = RadialGradient::new(
             Point::from_xy(0.0, 0.0),
             0.0,
@@ -174,7 +237,7 @@ pub(crate) fn draw_shadows(
             1.0,
             stops,
             SpreadMode::Pad,
-            Transform::from_row(rx, 0.0, 0.0, ry, p.x, p.y),
+            Transform::from_row(o.rx, 0.0, 0.0, o.ry, o.cx, o.cy),
         ) else {
             continue;
         };
@@ -183,7 +246,7 @@ pub(crate) fn draw_shadows(
             anti_alias: true,
             ..Paint::default()
         };
-        if let Some(oval) = Rect::from_xywh(p.x - rx, p.y - ry, 2.0 * rx, 2.0 * ry)
+        if let Some(oval) = Rect::from_xywh(o.cx - o.rx, o.cy - o.ry, 2.0 * o.rx, 2.0 * o.ry)
             && let Some(path) = PathBuilder::from_oval(oval)
         {
             pixmap.fill_path(

@@ -4,9 +4,11 @@
 mod bad_inputs;
 mod bend_vectors;
 mod bvh_import;
+mod cli_export;
 mod cli_import_bvh;
 mod cli_render;
 mod curves_cli;
+mod export;
 mod format_doc;
 mod framing;
 mod golden;
