@@ -2,11 +2,12 @@
 
 mod common;
 mod curves;
+mod export;
 mod figures;
 mod import_bvh;
 mod inspect;
 
-pub mod output;
+mod output;
 mod render;
 
 use clap::{Parser, Subcommand};
@@ -56,6 +57,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Render one frame of a clip as a PNG file.
     Still(render::StillArgs),
+    /// Export a clip's bent frames as SVG documents or JSON geometry: DIR/frame_0000.svg, ...
+    Export(export::ExportArgs),
 }
 
 /// Runs the parsed command line.
@@ -75,5 +78,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::ImportBvh(a) => import_bvh::import_bvh(&a),
         Command::Render(a) => render::render(&a),
         Command::Still(a) => render::still(&a),
+        Command::Export(a) => export::export(&a),
     }
 }

@@ -6,13 +6,16 @@ mod bad_inputs;
 mod bend_vectors;
 mod bvh_import;
 #[cfg(feature = "cli")]
-mod cli_figures;
+mod cli_export;
 #[cfg(feature = "cli")]
+mod cli_figures;
 mod cli_import_bvh;
 #[cfg(feature = "cli")]
 mod cli_render;
 #[cfg(feature = "cli")]
 mod curves_cli;
+#[cfg(feature = "render")]
+mod export;
 mod format_doc;
 #[cfg(feature = "render")]
 mod framing;
@@ -24,10 +27,10 @@ mod joints;
 mod line_of_action;
 mod properties;
 mod realtime;
+mod regressions;
+mod rig_properties;
 #[cfg(feature = "schema")]
 mod schema;
 #[cfg(feature = "render")]
 mod stage;
-mod regressions;
-mod rig_properties;
 mod support;

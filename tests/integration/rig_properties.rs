@@ -180,6 +180,7 @@ fn options() -> impl Strategy<Value = SolveOptions> {
                 curve,
                 causal,
                 straight: false,
+                hyper_blend: None,
             },
         )
 }
