@@ -3,6 +3,7 @@
 #[cfg(feature = "cli")]
 mod bad_inputs;
 mod bend_vectors;
+mod beyond_default;
 mod bvh_import;
 mod cli_import_bvh;
 mod cli_render;
