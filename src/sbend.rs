@@ -66,6 +66,47 @@ impl CurveSpan {
         (p1 - p0) * (3.0 * m * m) + (p2 - p1) * (6.0 * m * s) + (p3 - p2) * (3.0 * s * s)
     }
 
+    fn second_derivative(&self, s: f32) -> Vec2 {
+        let [p0, p1, p2, p3] = self.points;
+        (p2 - p1 * 2.0 + p0) * (6.0 * (1.0 - s)) + (p3 - p2 * 2.0 + p1) * (6.0 * s)
+    }
+
+    /// The Bezier control points: `j1`, two handles, `j2`.
+    #[must_use]
+    pub fn points(&self) -> [Vec2; 4] {
+        self.points
+    }
+
+    /// The curve's length (from the table of [`CurveSpan::frame`]).
+    #[must_use]
+    pub fn length(&self) -> f32 {
+        self.lengths[LENGTH_SAMPLES]
+    }
+
+    /// An upper bound, close but not proven, on how much [`CurveSpan::frame`] stretches a
+    /// bone-local length for offsets `|v| <= max_abs_v`: the curve's length over the chord,
+    /// times `1 + |v| kappa` at the largest curvature `kappa` sampled along the curve.
+    /// What a flattener divides its tolerance by.
+    #[must_use]
+    pub fn stretch(&self, max_abs_v: f32) -> f32 {
+        let along = if self.chord > 0.0 {
+            self.length() / self.chord
+        } else {
+            1.0
+        };
+        let mut kappa = 0.0f32;
+        for i in 0..=4 * LENGTH_SAMPLES {
+            let s = i as f32 / (4 * LENGTH_SAMPLES) as f32;
+            let d = self.derivative(s);
+            let speed = d.length();
+            if speed > 1e-6 * self.chord.max(1e-6) {
+                kappa = kappa.max(d.perp_dot(self.second_derivative(s)).abs() / (speed * speed * speed));
+            }
+        }
+        let most = along * (1.0 + max_abs_v.abs() * kappa);
+        if most.is_finite() { most.max(1.0) } else { 1.0 }
+    }
+
     /// The parameter whose arc length is the fraction `f` of the whole.
     fn parameter(&self, f: f32) -> f32 {
         let target = f * self.lengths[LENGTH_SAMPLES];
@@ -108,17 +149,33 @@ impl CurveSpan {
 /// their arcs' tangents, the middle joint takes the bisector of the two arcs' tangents there.
 #[must_use]
 pub fn limb_spans(upper: &BoneArc, lower: &BoneArc) -> (CurveSpan, CurveSpan) {
-    let start = upper.frame(0.0, 0.0);
-    let joint_in = upper.frame(upper.length(), 0.0);
-    let joint_out = lower.frame(0.0, 0.0);
-    let end = lower.frame(lower.length(), 0.0);
-    let shared = (joint_in.tangent + joint_out.tangent).normalize_or(joint_out.tangent);
-    let upper_front = upper.normal().dot(perp(upper.axis())).signum();
-    let lower_front = lower.normal().dot(perp(lower.axis())).signum();
     (
-        CurveSpan::new(start.point, joint_in.point, start.tangent, shared, upper_front),
-        CurveSpan::new(joint_out.point, end.point, shared, end.tangent, lower_front),
+        bone_span(upper, None, Some(lower)),
+        bone_span(lower, Some(upper), None),
     )
+}
+
+/// The tangent two arcs share where `first` ends and `second` starts: the bisector of their
+/// own tangents there (the second's own when the two point straight back at each other).
+#[must_use]
+pub fn shared_tangent(first: &BoneArc, second: &BoneArc) -> Vec2 {
+    let arrive = first.frame(first.length(), 0.0).tangent;
+    let leave = second.frame(0.0, 0.0).tangent;
+    (arrive + leave).normalize_or(leave)
+}
+
+/// The span of one bone of a chain, for chains of any length: its ends keep its arc's
+/// tangents, except where a neighbour continues it (`before` ends where it starts, `after`
+/// starts where it ends), where the two share [`shared_tangent`]. The spans of a chain built
+/// bone by bone this way meet with one tangent at every inner joint.
+#[must_use]
+pub fn bone_span(arc: &BoneArc, before: Option<&BoneArc>, after: Option<&BoneArc>) -> CurveSpan {
+    let start = arc.frame(0.0, 0.0);
+    let end = arc.frame(arc.length(), 0.0);
+    let t1 = before.map_or(start.tangent, |b| shared_tangent(b, arc));
+    let t2 = after.map_or(end.tangent, |a| shared_tangent(arc, a));
+    let front = arc.normal().dot(perp(arc.axis())).signum();
+    CurveSpan::new(start.point, end.point, t1, t2, front)
 }
 
 #[cfg(test)]
@@ -159,6 +216,45 @@ mod tests {
             let p = s1.frame(u, 3.0).point;
             assert!((p - Vec2::new(3.0, -u)).length() < 1e-2, "{p}");
         }
+    }
+
+    #[test]
+    fn a_chain_of_three_shares_a_tangent_at_both_inner_joints() {
+        let a = BoneArc::new(Vec2::ZERO, Vec2::new(30.0, 0.0), 1.0, 0.5);
+        let b = BoneArc::new(Vec2::new(30.0, 0.0), Vec2::new(50.0, -20.0), 1.0, -0.4);
+        let c = BoneArc::new(Vec2::new(50.0, -20.0), Vec2::new(55.0, -50.0), 1.0, 0.3);
+        let (sa, sb, sc) = (
+            bone_span(&a, None, Some(&b)),
+            bone_span(&b, Some(&a), Some(&c)),
+            bone_span(&c, Some(&b), None),
+        );
+        let tangent_at = |s: &CurveSpan, arc: &BoneArc, end: bool| {
+            s.frame(if end { arc.length() } else { 0.0 }, 0.0).tangent
+        };
+        assert!(tangent_at(&sa, &a, true).distance(tangent_at(&sb, &b, false)) < 1e-4);
+        assert!(tangent_at(&sb, &b, true).distance(tangent_at(&sc, &c, false)) < 1e-4);
+        // The outer ends keep their own arcs' tangents.
+        assert!(tangent_at(&sa, &a, false).distance(a.frame(0.0, 0.0).tangent) < 1e-4);
+        assert!(tangent_at(&sc, &c, true).distance(c.frame(c.length(), 0.0).tangent) < 1e-4);
+    }
+
+    #[test]
+    fn stretch_bounds_the_local_to_world_scale() {
+        let (a, b) = limb(0.9, -0.6);
+        let (s1, _) = limb_spans(&a, &b);
+        let v = 6.0;
+        let bound = s1.stretch(v);
+        let step = a.length() / 400.0;
+        for i in 0..400 {
+            let u = i as f32 * step;
+            for side in [-v, v] {
+                let d = s1.frame(u + step, side).point.distance(s1.frame(u, side).point);
+                assert!(d / step <= bound * 1.02, "at u = {u}: {} > {bound}", d / step);
+            }
+        }
+        let straight = BoneArc::new(Vec2::ZERO, Vec2::new(0.0, -50.0), 1.0, 0.0);
+        let s = bone_span(&straight, None, None);
+        assert!((s.stretch(5.0) - 1.0).abs() < 1e-3);
     }
 
     #[test]

@@ -6,6 +6,11 @@ use glam::Vec2;
 use crate::anim::{self, BonePose, Pose};
 use crate::bend::{self, ArcFrame, BendParams, BendSolution, BoneArc, BoneMotion, Curve};
 use crate::rig2d::{BoneId, ClipId, MotionSpace, Rig, Smoothing};
+use crate::sbend::CurveSpan;
+
+mod shape;
+
+pub use shape::{Shaping, apply_sbends, bend_torso, sbend_chains};
 
 /// Choices that change a solve from the rig's own settings. `Default` keeps the rig's.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -27,6 +32,13 @@ pub struct SolveOptions {
     /// Blends a hinge into its hyperextended pair over this many radians before the limit,
     /// instead of the paper's hard switch at the limit. `None`: the paper's switch.
     pub hyper_blend: Option<f32>,
+    /// Draws each limb chain (a bendable bone whose child bends) as one S- or C-shaped curve
+    /// with one tangent at the middle joint, shaped by the bones' bends (see [`Shaping`]).
+    /// Changes what is drawn, not the bends. `false`: the paper's one arc per bone.
+    pub sbend: bool,
+    /// Bends the spine's bones (all but the top one) along the line of action of each frame
+    /// (see [`bend_torso`]). `false`: the spine drawn rigid, as in the paper.
+    pub bend_torso: bool,
 }
 
 /// One bendable bone on one frame of a solved clip.
@@ -70,6 +82,7 @@ pub struct ClipBends {
     bones: Vec<BoneId>,
     column: Vec<Option<usize>>,
     data: Vec<BoneFrame>,
+    shaping: Shaping,
 }
 
 /// The root whose translation [`MotionSpace::Root`] subtracts: the first bone.
@@ -362,7 +375,14 @@ impl ClipBends {
             bones,
             column: solver.column().to_vec(),
             data,
+            shaping: Shaping::of(options),
         }
+    }
+
+    /// The shapes beyond the paper's arcs that [`ClipBends::deformers_into`] applies.
+    #[must_use]
+    pub fn shaping(&self) -> Shaping {
+        self.shaping
     }
 
     /// The clip solved.
@@ -410,9 +430,11 @@ impl ClipBends {
         out
     }
 
-    /// [`ClipBends::deformers`] into a caller-owned vector.
+    /// [`ClipBends::deformers`] into a caller-owned vector, with the clip's [`Shaping`].
     pub fn deformers_into(&self, rig: &Rig, pose: &Pose, frame: usize, out: &mut Vec<BoneDeform>) {
-        deformers_into(rig, pose, |b| self.get(frame, b).copied(), out);
+        let cell = |b| self.get(frame, b).copied();
+        deformers_into(rig, pose, cell, out);
+        self.shaping.apply(rig, pose, cell, out);
     }
 }
 
@@ -434,6 +456,7 @@ pub fn deformers_into(
             pose: bp,
             arc: BoneArc::new(bp.start, bp.end, front, here.map_or(0.0, |c| c.bend)),
             blend: None,
+            span: None,
         });
     }
     // A hyperextended pair is carried on one arc from the parent's start to the child's end,
@@ -480,6 +503,9 @@ pub struct BoneDeform {
     pub arc: BoneArc,
     /// With a hyperextension blend: the pair's arc and its weight, mixed with `arc`.
     pub blend: Option<(BoneArc, f32)>,
+    /// With S-bends ([`SolveOptions::sbend`]): the curve the art follows instead of `arc`,
+    /// through the same joints; `arc` still gives the chord that local points are read off.
+    pub span: Option<CurveSpan>,
 }
 
 impl BoneDeform {
@@ -493,7 +519,13 @@ impl BoneDeform {
     #[must_use]
     pub fn map_frame(&self, local: Vec2) -> ArcFrame {
         let straight = self.pose.to_world(local);
-        let own = self.arc.frame_of_world(straight);
+        let own = match &self.span {
+            None => self.arc.frame_of_world(straight),
+            Some(span) => {
+                let d = straight - self.arc.point(0.0, 0.0);
+                span.frame(d.dot(self.arc.axis()), d.dot(self.arc.normal()))
+            }
+        };
         match self.blend {
             None => own,
             Some((pair, w)) => {

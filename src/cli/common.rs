@@ -164,6 +164,15 @@ pub struct BendFlags {
     /// the paper's hard switch at the limit.
     #[arg(long, value_name = "DEG")]
     pub hyper_blend: Option<f32>,
+    /// Draw each limb (thigh and shin, upper arm and forearm) as one S- or C-shaped curve
+    /// with one tangent at the knee or elbow (beyond the paper; changes the drawing, not the
+    /// bends).
+    #[arg(long)]
+    pub sbend: bool,
+    /// Bend the torso along the line of action of each frame (beyond the paper; changes the
+    /// drawing, not the limbs' bends).
+    #[arg(long)]
+    pub bend_torso: bool,
 }
 
 /// `--motion-space` values.
@@ -278,6 +287,8 @@ impl BendFlags {
             causal: self.causal,
             hyper_blend: self.hyper_blend.map(f32::to_radians),
             straight: false,
+            sbend: self.sbend,
+            bend_torso: self.bend_torso,
         })
     }
 }

@@ -77,7 +77,8 @@ impl<'a> ChainMap<'a> {
 
     /// An upper bound on how much the map stretches a local length, for a path whose `|y|`
     /// stays below `max_abs_y`: the stretch timeline along the bone times the arc's
-    /// tangential scale `(1 + v / R) (k/2) / sin(k/2)` at the farthest offset.
+    /// tangential scale `(1 + v / R) (k/2) / sin(k/2)` at the farthest offset (for a bone on
+    /// an S-bend, its span's [`stretch`](crate::sbend::CurveSpan::stretch)).
     #[must_use]
     pub fn lipschitz(&self, max_abs_y: f32) -> f32 {
         let mut most = 1.0f32;
@@ -85,7 +86,9 @@ impl<'a> ChainMap<'a> {
             let d = &self.deformers[b.index()];
             let half = 0.5 * d.arc.bend().abs();
             let l = d.arc.length();
-            let along = if l > 0.0 && half > 0.0 {
+            let along = if let Some(span) = &d.span {
+                span.stretch(max_abs_y)
+            } else if l > 0.0 && half > 0.0 {
                 (1.0 + 2.0 * max_abs_y * half.sin() / l) / crate::bend::sinc(half)
             } else {
                 1.0

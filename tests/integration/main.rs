@@ -4,6 +4,7 @@
 mod bad_inputs;
 mod bend_vectors;
 mod beyond_default;
+mod beyond_sbend;
 mod bvh_import;
 mod cli_import_bvh;
 mod cli_render;

@@ -1,0 +1,142 @@
+//! Shapes beyond the paper's one arc per bone, applied to a frame's deformers after the solve
+//! (options the paper names as future work in its section 7): S- and C-bends across limb
+//! chains, and the torso bent along the line of action. Neither changes a bend or moves a
+//! joint; with both off the deformers are the paper's.
+
+use crate::anim::Pose;
+use crate::bend::BoneArc;
+use crate::line_of_action::{line_of_action, spine_chain};
+use crate::rig2d::{BoneId, Rig};
+use crate::sbend::bone_span;
+
+use super::{BoneDeform, BoneFrame, SolveOptions};
+
+/// Which shapes beyond the paper's arcs a frame's deformers get. `Default`: none.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Shaping {
+    /// S- and C-bends across limb chains ([`apply_sbends`]).
+    pub sbend: bool,
+    /// The spine bent along the line of action ([`bend_torso`]).
+    pub bend_torso: bool,
+}
+
+impl Shaping {
+    /// The shaping `options` ask for: none for a straight solve, which draws every bone
+    /// as its bare chord.
+    #[must_use]
+    pub fn of(options: &SolveOptions) -> Shaping {
+        if options.straight {
+            Shaping::default()
+        } else {
+            Shaping {
+                sbend: options.sbend,
+                bend_torso: options.bend_torso,
+            }
+        }
+    }
+
+    /// Reshapes the deformers of one frame (built by
+    /// [`deformers_into`](super::deformers_into) from the same `pose` and `cell`).
+    pub fn apply(
+        &self,
+        rig: &Rig,
+        pose: &Pose,
+        cell: impl Fn(BoneId) -> Option<BoneFrame>,
+        out: &mut [BoneDeform],
+    ) {
+        if self.bend_torso {
+            bend_torso(rig, pose, out);
+        }
+        if self.sbend {
+            apply_sbends(rig, pose, cell, out);
+        }
+    }
+}
+
+/// The bendable child a bendable bone's curve continues into: its `child` when that bends,
+/// else its one bendable child. `None` for a bone that does not bend or has no such child.
+fn bendable_child(rig: &Rig, bone: BoneId) -> Option<BoneId> {
+    let settings = rig.bone(bone).bend()?;
+    if let Some(c) = settings.child
+        && rig.bone(c).bend().is_some()
+    {
+        return Some(c);
+    }
+    let mut bendable = rig
+        .bone(bone)
+        .children()
+        .iter()
+        .copied()
+        .filter(|&c| rig.bone(c).bend().is_some());
+    match (bendable.next(), bendable.next()) {
+        (Some(c), None) => Some(c),
+        _ => None,
+    }
+}
+
+/// The limb chains of `rig` as (bone, its bendable child) pairs, parents first: the joints
+/// an S-bend makes smooth. A chain of three bendable bones gives two pairs.
+#[must_use]
+pub fn sbend_chains(rig: &Rig) -> Vec<(BoneId, BoneId)> {
+    rig.bendable_bones()
+        .filter_map(|b| bendable_child(rig, b).map(|c| (b, c)))
+        .collect()
+}
+
+/// Gives every bone of a limb chain a [`CurveSpan`](crate::sbend::CurveSpan) through its
+/// joints, from its arc and its neighbours' arcs ([`bone_span`]): the chain is drawn as one
+/// curve with one tangent at each inner joint, an S where the bones bend opposite ways and a
+/// C where they bend alike. Joints stay where `pose` puts them.
+///
+/// A joint is made smooth only where the child starts at its parent's end, and never on a
+/// hyperextended pair (already one arc from the parent's start to the child's end).
+pub fn apply_sbends(
+    rig: &Rig,
+    pose: &Pose,
+    cell: impl Fn(BoneId) -> Option<BoneFrame>,
+    out: &mut [BoneDeform],
+) {
+    let hyper = |b: BoneId| cell(b).is_some_and(|c| c.hyperextended);
+    // (parent, child) joints to make smooth.
+    let joints: Vec<(BoneId, BoneId)> = sbend_chains(rig)
+        .into_iter()
+        .filter(|&(p, c)| {
+            let (pp, cp) = (pose.bone(p), pose.bone(c));
+            let reach = pp.length() + cp.length();
+            !hyper(p) && !hyper(c) && pp.end.distance(cp.start) <= 1e-4 * reach.max(1e-3)
+        })
+        .collect();
+    let spans: Vec<(BoneId, crate::sbend::CurveSpan)> = rig
+        .bone_ids()
+        .filter_map(|b| {
+            let before = joints.iter().find(|j| j.1 == b).map(|j| &out[j.0.index()].arc);
+            let after = joints.iter().find(|j| j.0 == b).map(|j| &out[j.1.index()].arc);
+            (before.is_some() || after.is_some()).then(|| (b, bone_span(&out[b.index()].arc, before, after)))
+        })
+        .collect();
+    for (b, span) in spans {
+        out[b.index()].span = Some(span);
+    }
+}
+
+/// Bends the spine's bones along the line of action of `pose`
+/// ([`line_of_action`](crate::line_of_action::line_of_action)): each bone of the spine but
+/// the top one (the head, whose art is drawn rigid) gets the bend whose arc turns as the
+/// line turns between the bone's joints
+/// ([`turn_between`](crate::line_of_action::LineOfAction::turn_between)), on the same arc
+/// mapping as the limbs. Nothing changes when the pose has no line of action.
+pub fn bend_torso(rig: &Rig, pose: &Pose, out: &mut [BoneDeform]) {
+    let Some(line) = line_of_action(rig, pose) else {
+        return;
+    };
+    let spine = spine_chain(rig);
+    for &b in spine.iter().take(spine.len().saturating_sub(1)) {
+        if rig.bone(b).bend().is_some() {
+            continue;
+        }
+        let bp = pose.bone(b);
+        // A bone that does not bend has front +1; its arc turns by minus its bend.
+        let turn = line.turn_between(bp.start, bp.end);
+        out[b.index()].arc = BoneArc::new(bp.start, bp.end, 1.0, -turn);
+    }
+}
