@@ -4,6 +4,8 @@
 #[cfg(feature = "cli")]
 mod bad_inputs;
 mod bend_vectors;
+mod beyond_default;
+mod beyond_sbend;
 mod bvh_import;
 #[cfg(feature = "cli")]
 mod cli_export;
