@@ -4,13 +4,16 @@
 #[cfg(feature = "cli")]
 mod bad_inputs;
 mod bend_vectors;
+#[cfg(feature = "render")]
 mod beyond_default;
+#[cfg(feature = "render")]
 mod beyond_sbend;
 mod bvh_import;
 #[cfg(feature = "cli")]
 mod cli_export;
 #[cfg(feature = "cli")]
 mod cli_figures;
+#[cfg(feature = "cli")]
 mod cli_import_bvh;
 #[cfg(feature = "cli")]
 mod cli_render;

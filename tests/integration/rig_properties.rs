@@ -179,8 +179,7 @@ fn options() -> impl Strategy<Value = SolveOptions> {
                 smoothing,
                 curve,
                 causal,
-                straight: false,
-                hyper_blend: None,
+                ..SolveOptions::default()
             },
         )
 }
