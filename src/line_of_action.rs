@@ -96,23 +96,11 @@ pub fn spine_chain(rig: &Rig) -> Vec<BoneId> {
 pub fn line_of_action(rig: &Rig, pose: &Pose) -> Option<LineOfAction> {
     let spine = spine_chain(rig);
     let root = *spine.first()?;
-    let up = match rig.y_axis() {
-        YAxis::Up => 1.0,
-        YAxis::Down => -1.0,
-    };
+    let up = up(rig);
     // The supporting limb: among the root's bendable descendants, the bone whose end is lowest.
     let mut foot: Option<(f32, BoneId)> = None;
     for b in rig.bone_ids() {
-        let mut a = rig.bone(b).parent();
-        let mut from_root = false;
-        while let Some(p) = a {
-            if p == root {
-                from_root = true;
-                break;
-            }
-            a = rig.bone(p).parent();
-        }
-        if !from_root || rig.bone(b).bend().is_none() {
+        if !below(rig, b, root) || rig.bone(b).bend().is_none() {
             continue;
         }
         let height = pose.bone(b).end.y * up;
@@ -121,19 +109,97 @@ pub fn line_of_action(rig: &Rig, pose: &Pose) -> Option<LineOfAction> {
         }
     }
     let (_, foot) = foot?;
+    line_through(rig, pose, &spine, foot)
+}
+
+/// The line of action of `pose` standing on `foot` (a bendable bone below the spine's first
+/// bone): from its end up its limb and the spine. `None` when `foot` is not below the spine's
+/// first bone or the line has fewer than three distinct points.
+#[must_use]
+pub fn line_from(rig: &Rig, pose: &Pose, foot: BoneId) -> Option<LineOfAction> {
+    let spine = spine_chain(rig);
+    let root = *spine.first()?;
+    if !below(rig, foot, root) {
+        return None;
+    }
+    line_through(rig, pose, &spine, foot)
+}
+
+/// The limbs a pose may stand on and how much each carries it: every bendable bone below the
+/// spine's first bone whose chain ends there (it has no bendable child), weighted by a soft
+/// minimum of the heights of their ends, `exp(-(h - lowest) / softness)` normalized. The
+/// lowest end carries nearly everything unless another comes within a few `softness` of it,
+/// so the weights change smoothly where the support passes from one foot to the other.
+/// Weights below 1/1000 are left out.
+#[must_use]
+pub fn support_weights(rig: &Rig, pose: &Pose, softness: f32) -> Vec<(BoneId, f32)> {
+    let spine = spine_chain(rig);
+    let Some(&root) = spine.first() else {
+        return Vec::new();
+    };
+    let up = up(rig);
+    let ends: Vec<(BoneId, f32)> = rig
+        .bone_ids()
+        .filter(|&b| rig.bone(b).bend().is_some() && below(rig, b, root))
+        .filter(|&b| {
+            !rig.bone(b)
+                .children()
+                .iter()
+                .any(|&c| rig.bone(c).bend().is_some())
+        })
+        .map(|b| (b, pose.bone(b).end.y * up))
+        .collect();
+    let lowest = ends.iter().map(|e| e.1).fold(f32::INFINITY, f32::min);
+    let softness = if softness > 0.0 { softness } else { 1e-6 };
+    let mut weights: Vec<(BoneId, f32)> = ends
+        .into_iter()
+        .map(|(b, h)| (b, (-(h - lowest) / softness).exp()))
+        .collect();
+    let total: f32 = weights.iter().map(|w| w.1).sum();
+    for w in &mut weights {
+        w.1 /= total;
+    }
+    weights.retain(|w| w.1 >= 1e-3);
+    let kept: f32 = weights.iter().map(|w| w.1).sum();
+    for w in &mut weights {
+        w.1 /= kept;
+    }
+    weights
+}
+
+fn up(rig: &Rig) -> f32 {
+    match rig.y_axis() {
+        YAxis::Up => 1.0,
+        YAxis::Down => -1.0,
+    }
+}
+
+/// Whether `b` hangs below `root` (a descendant, not `root` itself).
+fn below(rig: &Rig, b: BoneId, root: BoneId) -> bool {
+    let mut a = rig.bone(b).parent();
+    while let Some(p) = a {
+        if p == root {
+            return true;
+        }
+        a = rig.bone(p).parent();
+    }
+    false
+}
+
+/// The cubic through `foot`'s end, up its limb to the spine's root, then up the spine.
+fn line_through(rig: &Rig, pose: &Pose, spine: &[BoneId], foot: BoneId) -> Option<LineOfAction> {
+    let root = *spine.first()?;
     let mut points = vec![pose.bone(foot).end];
     // Up the limb to the root, then up the spine.
-    let mut limb = Vec::new();
     let mut b = Some(foot);
     while let Some(id) = b {
         if id == root {
             break;
         }
-        limb.push(pose.bone(id).start);
+        points.push(pose.bone(id).start);
         b = rig.bone(id).parent();
     }
-    points.extend(limb);
-    for &s in &spine {
+    for &s in spine {
         points.push(pose.bone(s).end);
     }
     points.dedup_by(|a, b| a.distance(*b) < 1e-3);

@@ -10,7 +10,7 @@ use crate::sbend::CurveSpan;
 
 mod shape;
 
-pub use shape::{Shaping, apply_sbends, bend_torso, sbend_chains};
+pub use shape::{SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends};
 
 /// Choices that change a solve from the rig's own settings. `Default` keeps the rig's.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -5,7 +5,7 @@
 
 use crate::anim::Pose;
 use crate::bend::BoneArc;
-use crate::line_of_action::{line_of_action, spine_chain};
+use crate::line_of_action::{LineOfAction, line_from, spine_chain, support_weights};
 use crate::rig2d::{BoneId, Rig};
 use crate::sbend::bone_span;
 
@@ -119,24 +119,55 @@ pub fn apply_sbends(
     }
 }
 
-/// Bends the spine's bones along the line of action of `pose`
-/// ([`line_of_action`](crate::line_of_action::line_of_action)): each bone of the spine but
-/// the top one (the head, whose art is drawn rigid) gets the bend whose arc turns as the
-/// line turns between the bone's joints
-/// ([`turn_between`](crate::line_of_action::LineOfAction::turn_between)), on the same arc
-/// mapping as the limbs. Nothing changes when the pose has no line of action.
-pub fn bend_torso(rig: &Rig, pose: &Pose, out: &mut [BoneDeform]) {
-    let Some(line) = line_of_action(rig, pose) else {
-        return;
-    };
+/// How soft the choice of the supporting foot is for [`bend_torso`], as a fraction of the
+/// spine's setup length: feet whose heights differ by this much share the weight e to 1.
+pub const SUPPORT_SOFTNESS: f32 = 0.05;
+
+/// The bend [`bend_torso`] gives each bone of the spine on `pose`: `(bone, bend)` for every
+/// spine bone but the top one, in spine order. Empty when the pose has no line of action.
+///
+/// Each bone's arc turns as the line of action turns between its joints
+/// ([`turn_between`](crate::line_of_action::LineOfAction::turn_between)). The line stands on
+/// the lowest foot, which changes from one frame to the next where the feet pass each other:
+/// the turn is the mean over the lines standing on each foot, weighted by
+/// [`support_weights`] (softness [`SUPPORT_SOFTNESS`] of the spine's length), so the torso
+/// does not flip when the support passes to the other foot.
+#[must_use]
+pub fn torso_bends(rig: &Rig, pose: &Pose) -> Vec<(BoneId, f32)> {
     let spine = spine_chain(rig);
-    for &b in spine.iter().take(spine.len().saturating_sub(1)) {
-        if rig.bone(b).bend().is_some() {
-            continue;
-        }
+    let length: f32 = spine.iter().map(|&b| rig.bone(b).length()).sum();
+    let weights = support_weights(rig, pose, SUPPORT_SOFTNESS * length.max(1e-3));
+    let lines: Vec<(LineOfAction, f32)> = weights
+        .iter()
+        .filter_map(|&(foot, w)| line_from(rig, pose, foot).map(|l| (l, w)))
+        .collect();
+    if lines.is_empty() {
+        return Vec::new();
+    }
+    let total: f32 = lines.iter().map(|l| l.1).sum();
+    spine
+        .iter()
+        .take(spine.len().saturating_sub(1))
+        .filter(|&&b| rig.bone(b).bend().is_none())
+        .map(|&b| {
+            let bp = pose.bone(b);
+            let turn: f32 = lines
+                .iter()
+                .map(|(l, w)| w * l.turn_between(bp.start, bp.end))
+                .sum::<f32>()
+                / total;
+            // A bone that does not bend has front +1: its arc turns by minus its bend.
+            (b, -turn)
+        })
+        .collect()
+}
+
+/// Bends the spine's bones along the line of action of `pose` (see [`torso_bends`]): every
+/// bone of the spine but the top one (the head, whose art is drawn rigid), on the same arc
+/// mapping as the limbs. The joints stay; nothing changes when the pose has no line.
+pub fn bend_torso(rig: &Rig, pose: &Pose, out: &mut [BoneDeform]) {
+    for (b, bend) in torso_bends(rig, pose) {
         let bp = pose.bone(b);
-        // A bone that does not bend has front +1; its arc turns by minus its bend.
-        let turn = line.turn_between(bp.start, bp.end);
-        out[b.index()].arc = BoneArc::new(bp.start, bp.end, 1.0, -turn);
+        out[b.index()].arc = BoneArc::new(bp.start, bp.end, 1.0, bend);
     }
 }
