@@ -8,6 +8,7 @@
 mod deform;
 mod flatten;
 mod polyline;
+mod speed_lines;
 #[cfg(test)]
 mod tests;
 mod tube;
@@ -15,6 +16,7 @@ mod tube;
 pub use deform::{DeformedFrame, DeformedStroke, PreparedRig, StrokePathError, StrokeStyle};
 pub use flatten::{ChainMap, FlatSink, flatten_mapped};
 pub use polyline::{Bounds, Polylines, distance_to_polyline, distance_to_segment};
+pub use speed_lines::{SpeedLine, SpeedLineSettings, speed_lines};
 pub use tube::{TubeScratch, signed_area2, tube_outline};
 
 use kurbo::BezPath;

@@ -29,10 +29,12 @@
 
 mod clip;
 mod encode;
+mod overlay;
 mod stage;
 
 pub use clip::{ClipRenderer, Framing, RenderError, RenderSettings};
 pub use encode::{PngCompression, encode_png};
+pub use overlay::{LINE_OF_ACTION, Overlays};
 pub use tiny_skia::{Pixmap, PixmapMut, Transform};
 
 use tiny_skia::{Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Stroke};
@@ -63,7 +65,13 @@ pub fn fit_transform(bounds: Bounds, width: u32, height: u32, margin: f32, y: YA
 /// is filled, then inked along its outline (round joins and caps); a line is inked (its ink
 /// colour, or its fill colour when it has no ink).
 pub fn draw_frame(frame: &DeformedFrame, transform: Transform, pixmap: &mut PixmapMut<'_>) {
-    let strokes = frame.strokes();
+    draw_strokes(frame.strokes(), transform, pixmap);
+}
+
+/// [`draw_frame`] of a run of a frame's strokes in drawing order (starting where no stroke
+/// [joins](DeformedStroke::joins_previous) the one before), so that something can be drawn
+/// between two runs.
+pub(crate) fn draw_strokes(strokes: &[DeformedStroke], transform: Transform, pixmap: &mut PixmapMut<'_>) {
     let mut i = 0;
     while i < strokes.len() {
         let group = 1 + strokes[i + 1..].iter().take_while(|s| s.joins_previous).count();

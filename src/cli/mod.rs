@@ -1,5 +1,6 @@
 //! Subcommands of the `toonbend` binary, one module each, and what they share.
 
+mod beyond;
 mod common;
 mod curves;
 mod import_bvh;

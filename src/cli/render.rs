@@ -71,6 +71,8 @@ struct LookArgs {
     framing: FramingArg,
     #[command(flatten)]
     bend: BendFlags,
+    #[command(flatten)]
+    overlay: super::beyond::OverlayArgs,
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
@@ -88,7 +90,7 @@ impl LookArgs {
     }
 
     fn settings(&self) -> anyhow::Result<RenderSettings> {
-        let settings = RenderSettings {
+        let mut settings = RenderSettings {
             width: self.size.width,
             height: self.size.height,
             framing: match self.framing {
@@ -99,6 +101,7 @@ impl LookArgs {
             ..RenderSettings::default()
         };
         settings.check().map_err(|e| bad_input(format!("--size: {e}")))?;
+        self.overlay.apply(&mut settings);
         Ok(settings)
     }
 }

@@ -3,6 +3,7 @@
 use glam::Vec2;
 use tiny_skia::{Color, Pixmap, PixmapMut, Transform};
 
+use super::overlay::{self, Overlays};
 use super::stage::{self, Caster, StagePlan};
 use crate::anim::{self, Pose};
 use crate::geom::{Bounds, DeformedFrame, PreparedRig, StrokePathError};
@@ -103,6 +104,8 @@ pub struct RenderSettings {
     /// Largest distance in pixels between the drawn curves and the true bent curves
     /// (0.001 to 10). Default 0.1.
     pub tolerance_px: f32,
+    /// The line of action and speed lines, beyond the paper. Default: none.
+    pub overlays: Overlays,
 }
 
 impl Default for RenderSettings {
@@ -126,6 +129,7 @@ impl Default for RenderSettings {
             framing: Framing::Auto,
             margin: 0.08,
             tolerance_px: 0.1,
+            overlays: Overlays::default(),
         }
     }
 }
@@ -339,6 +343,18 @@ impl<'r> ClipRenderer<'r> {
         self.bends.frames()
     }
 
+    /// The rig drawn.
+    #[must_use]
+    pub fn rig(&self) -> &'r Rig {
+        self.rig
+    }
+
+    /// The character's height in world units over the clip (what line weights follow).
+    #[must_use]
+    pub fn character_size(&self) -> f32 {
+        self.stage.height
+    }
+
     /// The clip drawn.
     #[must_use]
     pub fn clip(&self) -> ClipId {
@@ -439,7 +455,17 @@ impl<'r> ClipRenderer<'r> {
         if self.settings.shadows {
             stage::draw_shadows(&self.stage, &art, &pose, transform, pixmap);
         }
-        super::draw_frame(&art, transform, pixmap);
+        match &self.settings.overlays.motion_lines {
+            None => super::draw_frame(&art, transform, pixmap),
+            Some(lines) => {
+                let lines = crate::geom::speed_lines(self.rig, self.clip, frame, self.stage.height, lines);
+                overlay::draw_with_speed_lines(self.rig, &art, &lines, transform, pixmap);
+            }
+        }
+        if self.settings.overlays.line_of_action {
+            let width = self.stage.height / 45.0;
+            overlay::draw_line_of_action(self.rig, &pose, width, transform, pixmap);
+        }
         Ok(())
     }
 

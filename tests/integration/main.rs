@@ -3,8 +3,11 @@
 #[cfg(feature = "cli")]
 mod bad_inputs;
 mod bend_vectors;
+mod beyond_cli;
 mod beyond_default;
+mod beyond_overlays;
 mod beyond_sbend;
+mod beyond_torso;
 mod bvh_import;
 mod cli_import_bvh;
 mod cli_render;
