@@ -77,7 +77,9 @@
 //!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends).
 //! - [`realtime`]: the bends tick by tick, for engines.
 //! - [`bvh`]: motion capture read, projected onto a plane and written as a rig.
-//! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends).
+//! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends),
+//!   drawn through [`SolveOptions::sbend`] and [`SolveOptions::bend_torso`] (see
+//!   [`solve::Shaping`]); with `render`, the line of action and speed lines as overlays.
 //! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), and `figure`
 //!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output).
 //!

@@ -3,9 +3,13 @@
 #[cfg(feature = "cli")]
 mod bad_inputs;
 mod bend_vectors;
+#[cfg(feature = "cli")]
 mod beyond_cli;
+#[cfg(feature = "cli")]
 mod beyond_default;
+#[cfg(feature = "render")]
 mod beyond_overlays;
+#[cfg(feature = "render")]
 mod beyond_sbend;
 mod beyond_torso;
 mod bvh_import;
