@@ -104,7 +104,7 @@ pub struct BoneMotion {
     pub j1: Vec2,
     /// The joint at the bone's end.
     pub j2: Vec2,
-    /// `j2` on the next sampled frame (the previous one in causal mode, see [`BoneMotion::delta`]).
+    /// `j2` on the next sampled frame (in causal mode, `j2` stepped forward by its motion from the previous frame).
     pub j2_next: Vec2,
     /// The end of the bone's child, if it has one.
     pub j3: Option<Vec2>,

@@ -15,9 +15,9 @@ pub enum PathError {
         message: String,
     },
     /// More segments than the limit allows.
-    #[error("path has {found} segments or more, above the limit")]
+    #[error("path has {found} segments, above the limit")]
     TooManySegments {
-        /// Segments counted when the limit was passed.
+        /// Segments in the path (up to the first fault, if there is one after the limit).
         found: usize,
     },
 }
@@ -42,11 +42,14 @@ pub fn parse_path(data: &str, max_segments: usize) -> Result<BezPath, PathError>
     let mut path = BezPath::new();
     let mut count = 0usize;
     let mut open = false;
-    for segment in svgtypes::SimplifyingPathParser::from(data) {
+    let mut segments = svgtypes::SimplifyingPathParser::from(data);
+    for segment in segments.by_ref() {
         let segment = segment.map_err(|e| syntax(data, &e))?;
         count += 1;
         if count > max_segments {
-            return Err(PathError::TooManySegments { found: count });
+            // Count the rest without keeping them, so the message says how many there are.
+            let rest = segments.take_while(Result::is_ok).count();
+            return Err(PathError::TooManySegments { found: count + rest });
         }
         let limit = f64::from(crate::load::ranges::MAX_COORD);
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && x.abs() <= limit);
@@ -205,9 +208,9 @@ mod tests {
 
     #[test]
     fn counts_segments_against_the_limit() {
-        assert!(matches!(
-            parse_path("M0,0 L1,0 L2,0 L3,0", 3),
-            Err(PathError::TooManySegments { .. })
-        ));
+        assert_eq!(
+            parse_path("M0,0 L1,0 L2,0 L3,0 L4,0", 3),
+            Err(PathError::TooManySegments { found: 5 })
+        );
     }
 }

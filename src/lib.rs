@@ -49,7 +49,7 @@
 //! ## Layers
 //! - [`bend`]: the math of one bone on one frame, the paper's smoothing, the arc. Depends on
 //!   `glam` alone.
-//! - [`rig2d`] (the validated model), [`format`] (its serde file form) and [`load`] (checks,
+//! - [`rig2d`] (the validated model), [`format`](mod@format) (its serde file form) and [`load`] (checks,
 //!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends).
 //! - With the `render` feature: `geom` (stroke geometry) and `render` (tiny-skia).
 //!

@@ -79,6 +79,10 @@ pub fn hinge_is_hyperextended(rig: &Rig, pose: &Pose, bone: BoneId) -> bool {
 
 impl ClipBends {
     /// Solves `clip` of `rig` with `options`.
+    ///
+    /// It keeps three poses and one cell per frame and bendable bone: the loader bounds
+    /// frames x bones of every clip by [`Limits::max_bone_frames`](crate::Limits), so any
+    /// loaded rig solves within it. Every bend is finite and at most [`bend::MAX_BEND`].
     #[must_use]
     pub fn solve(rig: &Rig, clip: ClipId, options: &SolveOptions) -> ClipBends {
         let c = rig.clip(clip);
@@ -357,7 +361,8 @@ pub fn smooth(smoothing: Smoothing, bends: &[f32], looping: bool, fps: f32, out:
         // A sigma of 0 (or NaN) has no window: the bends as they are.
         Smoothing::Gaussian { sigma } if sigma.is_nan() || sigma <= 0.0 => out.copy_from_slice(bends),
         Smoothing::Gaussian { sigma } => {
-            // Past the clip's length the window only wraps onto itself again.
+            // A window wider than the clip is cut at its length: a bound on the work (and on
+            // `d * d`) for any sigma; the smoothing's sigma of a few frames is far below it.
             let radius = ((3.0 * sigma).ceil() as i64).min(n as i64);
             for (t, slot) in out.iter_mut().enumerate() {
                 let (mut sum, mut weight) = (0.0, 0.0);
@@ -476,7 +481,7 @@ pub struct BendStats {
     pub max_abs: f32,
     /// Frames whose bend has the opposite sign of the next frame's (wrapping on a loop).
     pub sign_flips: usize,
-    /// Largest |bend[t+1] - bend[t]|, radians (wrapping on a loop).
+    /// Largest `|bend[t+1] - bend[t]|`, radians (wrapping on a loop).
     pub max_jump: f32,
 }
 

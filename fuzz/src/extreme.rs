@@ -209,3 +209,43 @@ fn keys(
     }
     Ok(Value::Array(out))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Bytes from a fixed xorshift, so the test sees the same rigs every run.
+    fn bytes(seed: u64, n: usize) -> Vec<u8> {
+        let mut x = seed | 1;
+        (0..n)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                x as u8
+            })
+            .collect()
+    }
+
+    #[test]
+    fn generated_rigs_load_and_vary() {
+        let (mut bones, mut frames, mut bendable) = (0, 0, 0);
+        for seed in 0..200u64 {
+            let data = bytes(seed, 512);
+            let spec = ExtremeRig::arbitrary(&mut Unstructured::new(&data)).unwrap();
+            let text = spec.0.to_string();
+            let rig = toonbend::Rig::from_json_with_limits(&text, &crate::limits())
+                .unwrap_or_else(|e| panic!("{e}\n{text}"));
+            bones += rig.bones().len();
+            bendable += rig.bendable_bones().count();
+            frames += rig.clips().iter().map(|c| c.frames() as usize).sum::<usize>();
+            crate::exercise(&rig);
+        }
+        // Not all trivial: many bones, some bending, clips of some length.
+        assert!(
+            bones > 400 && bendable > 100 && frames > 4000,
+            "{bones} {bendable} {frames}"
+        );
+        println!("200 rigs: {bones} bones, {bendable} bendable, {frames} frames");
+    }
+}
