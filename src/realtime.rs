@@ -248,6 +248,7 @@ impl RealtimeBender {
                 }
             }
         }
+        self.solver.share_pair_bends(&mut self.out);
         self.ticks += 1;
         &self.out
     }

@@ -200,6 +200,18 @@ impl FrameSolver {
         self
     }
 
+    /// On one frame's cells after smoothing: a hyperextended pair is drawn on one arc with the
+    /// lower bone's bend, so its parent reports that same bend rather than its own series'.
+    pub(crate) fn share_pair_bends(&self, cells: &mut [BoneFrame]) {
+        for (k, setup) in self.setups.iter().enumerate() {
+            if let Some((_, _, Some(pk))) = setup.hinge
+                && cells[k].hyperextended
+            {
+                cells[pk].bend = cells[k].bend;
+            }
+        }
+    }
+
     /// The bendable bones, parents first: the order of the cells of [`FrameSolver::solve_frame`].
     pub(crate) fn bones(&self) -> &[BoneId] {
         &self.bones
@@ -363,6 +375,9 @@ impl ClipBends {
                     cell.bend = apply_override(o, cell.bend, t as f32, c.frames() as f32, looping);
                 }
             }
+        }
+        for row in data.chunks_mut(nb.max(1)) {
+            solver.share_pair_bends(row);
         }
         // What is drawn: within the arc's range (overrides may add past it), never NaN (the
         // options come from the API unchecked).
