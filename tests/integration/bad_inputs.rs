@@ -32,7 +32,10 @@ const SUBCOMMANDS: &[Subcommand] = &[
         name: "inspect",
         args: &["inspect", "{rig}"],
     },
-    // Subcommand { name: "render", args: &["render", "{rig}", "--out", "{out}"] },
+    Subcommand {
+        name: "render",
+        args: &["render", "{rig}", "--out", "{out}", "--size", "64x64", "--quiet"],
+    },
 ];
 
 const BIN: &str = env!("CARGO_BIN_EXE_toonbend");
