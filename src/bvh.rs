@@ -16,6 +16,7 @@
 //! ```
 
 mod art;
+mod floor;
 mod import;
 mod names;
 mod parse;

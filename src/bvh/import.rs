@@ -5,11 +5,12 @@
 use glam::{Vec2, Vec3};
 
 use super::art::{self, BoneArt, Role};
+use super::floor::{MIN_CONTACTS, floor_contacts, floor_tilt};
 use super::names::{Limb, Side, limb_of, side_of_name};
 use super::{Bvh, JointPose};
 use crate::format::{
     BoneBendFile, BoneFile, BoneTimelinesFile, ClipFile, CurveFile, GlobalBendFile, KeyFile, LimitsFile,
-    OrderedMap, RigFile, YAxisFile,
+    OrderedMap, RigFile, StageFile, YAxisFile,
 };
 use crate::load::Limits;
 
@@ -41,6 +42,10 @@ pub struct ImportOptions {
     pub first_frame: usize,
     /// The character's name in the rig.
     pub name: Option<String>,
+    /// Turn the drawing so that the floor the planted feet stand on is level, when it slopes
+    /// by a little (a capture whose up axis is not square to its floor makes a walk climb
+    /// or sink as it travels). Default `true`.
+    pub level_floor: bool,
 }
 
 impl Default for ImportOptions {
@@ -51,6 +56,7 @@ impl Default for ImportOptions {
             scale: 1.0,
             first_frame: 0,
             name: None,
+            level_floor: true,
         }
     }
 }
@@ -102,6 +108,10 @@ pub struct ImportReport {
     /// When the first frame used jumps from the next far more than the frames after it move
     /// (an added T-pose frame, say): how many times the usual step it is.
     pub first_frame_jump: Option<f32>,
+    /// With [`ImportOptions::level_floor`]: the slope (radians, positive rising toward +x)
+    /// of the floor the capture's planted feet stood on, which the drawing was turned by to
+    /// make level. `None` when the floor was level or could not be told.
+    pub floor_tilt: Option<f32>,
 }
 
 /// An imported capture: the rig file and what the import found.
@@ -194,6 +204,22 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
         joints2.push(poses.iter().map(project).collect());
     }
     let height = figure_height(&first3, up);
+    let mut contacts = floor_contacts(&joints2, height, options.fps);
+    let floor_tilt = options
+        .level_floor
+        .then(|| floor_tilt(&contacts, height))
+        .flatten();
+    if let Some(angle) = floor_tilt {
+        let turn = Vec2::from_angle(-angle);
+        for p in joints2.iter_mut().flatten().chain(&mut contacts) {
+            *p = turn.rotate(*p);
+        }
+    }
+    // The ground line under the planted shoes (the lowest art over the clip would put it
+    // under a toe pressing down at push-off, and every planted foot above it).
+    let floor = (contacts.len() >= MIN_CONTACTS).then(|| {
+        contacts.iter().map(|p| p.y).sum::<f32>() / contacts.len() as f32 - art::sole_below_joint(height)
+    });
 
     let tracks = tracks(&segs, &joints2);
     let mut bones = rig_bones(&segs, &tracks, &joints2);
@@ -205,7 +231,7 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
     }
 
     let depth = up.cross(right);
-    let roles = roles(bvh, &segs, &limbs, &first3, depth, height);
+    let roles = roles(bvh, &segs, &limbs, &first3, depth, height, !plane_outward);
     let strokes = art::strokes(&roles, height);
 
     let mut timelines = OrderedMap::default();
@@ -240,7 +266,10 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
             },
         )]),
         limits: limits_for(segs.len(), keys, frames),
-        stage: None,
+        stage: floor.map(|ground| StageFile {
+            ground: Some(ground),
+            shadows: None,
+        }),
     };
     let report = ImportReport {
         right,
@@ -254,6 +283,7 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
             .collect(),
         merged: merged(bvh, &segs),
         first_frame_jump: first_frame_jump(bvh, options.first_frame, height / options.scale),
+        floor_tilt,
     };
     Ok(Imported { file, report })
 }
@@ -620,8 +650,22 @@ fn roles(
     first3: &[Vec3],
     depth: Vec3,
     height: f32,
+    side_view: bool,
 ) -> Vec<BoneArt> {
     let joints = bvh.joints();
+    // The first frame as drawn: depth x up is the plane's right.
+    let right = depth.cross(Vec3::Y);
+    let drawn = |j: usize| Vec2::new(first3[j].dot(right), first3[j].y);
+    // Which way the figure faces in a side view: where its feet point (ankle to toe).
+    let facing = side_view
+        .then(|| {
+            (1..segs.len())
+                .filter(|&k| matches!(limb_of(&joints[segs[k].from].name), Some((_, Limb::Foot))))
+                .map(|k| drawn(segs[k].to).x - drawn(segs[k].from).x)
+                .sum::<f32>()
+        })
+        .filter(|s| s.abs() > 1e-3 * height)
+        .map(f32::signum);
     let mut side: Vec<Option<Side>> = vec![None; segs.len()];
     for k in 1..segs.len() {
         side[k] = side_of_name(&joints[segs[k].from].name).or(match segs[k].parent {
@@ -650,6 +694,7 @@ fn roles(
                 _ if k == 0 => Role::Pelvis,
                 Some(l) => Role::Limb(l),
                 None if name.contains("head") => Role::Head,
+                None if name.contains("neck") && side[k].is_none() => Role::Neck,
                 None => match limb_of(&joints[segs[k].from].name) {
                     Some((_, Limb::Foot)) => Role::Foot,
                     Some((_, Limb::Hand)) => Role::Hand,
@@ -668,7 +713,23 @@ fn roles(
                 length: segs[k].length,
                 role,
                 layer,
-                arm: matches!(limb, Some(Limb::UpperArm | Limb::Forearm)) || matches!(role, Role::Hand),
+                toward: facing.and_then(|f| {
+                    // The bone's local +y is perp(axis) = (-axis.y, axis.x) on the page.
+                    let axis = drawn(segs[k].to) - drawn(segs[k].from);
+                    let sign = |v: f32| if v >= 0.0 { 1.0 } else { -1.0 };
+                    match role {
+                        // The face: +y forward when perp(axis).x has the facing's sign.
+                        Role::Head => Some(sign(-axis.y * f)),
+                        // The sole: +y down when perp(axis).y is negative.
+                        Role::Foot => Some(-sign(axis.x * f) * f),
+                        _ => None,
+                    }
+                }),
+                parent: match (k, segs[k].parent) {
+                    (0, _) => None,
+                    (_, Attach::Root) => Some(0),
+                    (_, Attach::End(p)) => Some(p),
+                },
             }
         })
         .collect()

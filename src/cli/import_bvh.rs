@@ -30,6 +30,10 @@ pub struct ImportBvhArgs {
     /// The first capture frame to use (0-based), to skip an added T-pose frame.
     #[arg(long, default_value_t = 0, value_name = "N")]
     first_frame: usize,
+    /// Keep the capture's floor as it is: by default a floor that slopes by a little (under
+    /// 5 degrees) under the planted feet is turned level.
+    #[arg(long)]
+    keep_tilt: bool,
     /// Overwrite the output file if it exists.
     #[arg(long)]
     force: bool,
@@ -62,6 +66,7 @@ pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
         scale: a.scale,
         first_frame: a.first_frame,
         name: a.bvh.file_stem().map(|s| s.to_string_lossy().into_owned()),
+        level_floor: !a.keep_tilt,
     };
     let imported = import(&bvh, &options).map_err(|e| bad_input(format!("{shown}: {e}")))?;
     let json = imported.to_json();
@@ -95,6 +100,12 @@ pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
         r.right.z,
         r.height
     );
+    if let Some(tilt) = r.floor_tilt {
+        println!(
+            "the floor under the planted feet sloped {:.2} degrees: turned level (--keep-tilt keeps it)",
+            tilt.to_degrees()
+        );
+    }
     if limbs.is_empty() {
         println!("no limbs recognized by name: nothing bends (see docs/embedding.md for the names read)");
     } else {

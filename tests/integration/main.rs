@@ -3,6 +3,8 @@
 #[cfg(feature = "cli")]
 mod bad_inputs;
 mod bend_vectors;
+#[cfg(feature = "render")]
+mod bvh_art;
 mod bvh_import;
 mod cli_export;
 mod cli_import_bvh;
