@@ -13,6 +13,8 @@ mod beyond_overlays;
 #[cfg(feature = "render")]
 mod beyond_sbend;
 mod beyond_torso;
+#[cfg(feature = "render")]
+mod bvh_art;
 mod bvh_import;
 #[cfg(feature = "cli")]
 mod cli_export;
