@@ -104,6 +104,8 @@
 #![forbid(unsafe_code)]
 
 pub mod anim;
+#[cfg(feature = "render")]
+pub mod bench;
 pub mod bend;
 pub mod bvh;
 pub mod error;

@@ -28,11 +28,14 @@
 //! ```
 
 mod clip;
+pub mod drawing;
 mod encode;
+mod frame;
 mod stage;
 
-pub use clip::{ClipRenderer, Framing, RenderError, RenderSettings};
-pub use encode::{PngCompression, encode_png};
+pub use clip::{ClipRenderer, Framing, MAX_LOOPED_FRAME, RenderError, RenderSettings};
+pub use encode::{PngCompression, encode_png, encode_png_into};
+pub use frame::{FrameScratch, FrameWorker};
 pub use tiny_skia::{Pixmap, PixmapMut, Transform};
 
 use tiny_skia::{Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Stroke};
@@ -63,6 +66,20 @@ pub fn fit_transform(bounds: Bounds, width: u32, height: u32, margin: f32, y: YA
 /// is filled, then inked along its outline (round joins and caps); a line is inked (its ink
 /// colour, or its fill colour when it has no ink).
 pub fn draw_frame(frame: &DeformedFrame, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+    paint_frame(frame, &mut SkiaPainter { transform, pixmap });
+}
+
+/// What [`draw_frame`] paints with: tiny-skia, or a recorder of the shapes
+/// ([`drawing`]), so that both see one drawing order.
+pub(crate) trait Painter {
+    /// Fills every run of `all` as one path with the nonzero rule.
+    fn fill<'a>(&mut self, all: impl Iterator<Item = &'a Polylines> + Clone, colour: Rgba);
+    /// Strokes every run of `lines` at `width` (world units), round caps and joins.
+    fn line(&mut self, lines: &Polylines, colour: Rgba, width: f32);
+}
+
+/// The drawing order of [`draw_frame`], for any [`Painter`].
+pub(crate) fn paint_frame(frame: &DeformedFrame, painter: &mut impl Painter) {
     let strokes = frame.strokes();
     let mut i = 0;
     while i < strokes.len() {
@@ -72,43 +89,73 @@ pub fn draw_frame(frame: &DeformedFrame, transform: Transform, pixmap: &mut Pixm
             // One path per colour, so the pieces' union is anti-aliased once along its rim.
             let first = &group[0].style;
             if let Some(ink) = first.ink {
-                fill_all(group.iter().map(|s| &s.ink_body), ink, transform, pixmap);
+                painter.fill(group.iter().map(|s| &s.ink_body), ink);
             }
             if let Some(colour) = first.fill {
-                fill_all(group.iter().map(|s| &s.body), colour, transform, pixmap);
+                painter.fill(group.iter().map(|s| &s.body), colour);
             }
         } else {
-            draw_stroke(&group[0], transform, pixmap);
+            paint_stroke(&group[0], painter);
         }
         i += group.len();
     }
 }
 
-fn draw_limb(s: &DeformedStroke, transform: Transform, pixmap: &mut PixmapMut<'_>) {
-    if let Some(colour) = s.style.ink {
-        fill(&s.ink_body, colour, transform, pixmap);
-    }
-    if let Some(colour) = s.style.fill {
-        fill(&s.body, colour, transform, pixmap);
-    }
-}
-
-fn draw_stroke(s: &DeformedStroke, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+fn paint_stroke(s: &DeformedStroke, painter: &mut impl Painter) {
     let style = &s.style;
+    let one = std::iter::once;
     match s.kind {
-        StrokeKind::Limb => draw_limb(s, transform, pixmap),
+        StrokeKind::Limb => {
+            if let Some(colour) = style.ink {
+                painter.fill(one(&s.ink_body), colour);
+            }
+            if let Some(colour) = style.fill {
+                painter.fill(one(&s.body), colour);
+            }
+        }
         StrokeKind::Shape => {
             if let Some(colour) = style.fill {
-                fill(&s.centreline, colour, transform, pixmap);
+                painter.fill(one(&s.centreline), colour);
             }
             if let Some(ink) = style.ink {
-                line(&s.centreline, ink, style.ink_width, transform, pixmap);
+                painter.line(&s.centreline, ink, style.ink_width);
             }
         }
         StrokeKind::Line => {
             if let Some(colour) = style.ink.or(style.fill) {
-                line(&s.centreline, colour, style.ink_width, transform, pixmap);
+                painter.line(&s.centreline, colour, style.ink_width);
             }
+        }
+    }
+}
+
+/// Paints into a pixmap through a world-to-pixel transform.
+struct SkiaPainter<'p, 'q> {
+    transform: Transform,
+    pixmap: &'p mut PixmapMut<'q>,
+}
+
+impl Painter for SkiaPainter<'_, '_> {
+    fn fill<'a>(&mut self, all: impl Iterator<Item = &'a Polylines> + Clone, colour: Rgba) {
+        if let Some(path) = path_of_all(all) {
+            self.pixmap
+                .fill_path(&path, &paint(colour), FillRule::Winding, self.transform, None);
+        }
+    }
+
+    fn line(&mut self, lines: &Polylines, colour: Rgba, width: f32) {
+        if width <= 0.0 || width.is_nan() {
+            return;
+        }
+        if let Some(path) = path_of(lines) {
+            let stroke = Stroke {
+                width,
+                line_cap: LineCap::Round,
+                line_join: LineJoin::Round,
+                ..Stroke::default()
+            };
+            self.pixmap
+                .stroke_path(&path, &paint(colour), &stroke, self.transform, None);
         }
     }
 }
@@ -148,34 +195,4 @@ fn path_of_all<'a>(all: impl Iterator<Item = &'a Polylines> + Clone) -> Option<t
         }
     }
     pb.finish()
-}
-
-fn fill(lines: &Polylines, colour: Rgba, transform: Transform, pixmap: &mut PixmapMut<'_>) {
-    fill_all(std::iter::once(lines), colour, transform, pixmap);
-}
-
-fn fill_all<'a>(
-    all: impl Iterator<Item = &'a Polylines> + Clone,
-    colour: Rgba,
-    transform: Transform,
-    pixmap: &mut PixmapMut<'_>,
-) {
-    if let Some(path) = path_of_all(all) {
-        pixmap.fill_path(&path, &paint(colour), FillRule::Winding, transform, None);
-    }
-}
-
-fn line(lines: &Polylines, colour: Rgba, width: f32, transform: Transform, pixmap: &mut PixmapMut<'_>) {
-    if width <= 0.0 || width.is_nan() {
-        return;
-    }
-    if let Some(path) = path_of(lines) {
-        let stroke = Stroke {
-            width,
-            line_cap: LineCap::Round,
-            line_join: LineJoin::Round,
-            ..Stroke::default()
-        };
-        pixmap.stroke_path(&path, &paint(colour), &stroke, transform, None);
-    }
 }

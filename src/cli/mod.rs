@@ -1,7 +1,9 @@
 //! Subcommands of the `toonbend` binary, one module each, and what they share.
 
+mod bench;
 mod common;
 mod curves;
+mod frames;
 mod import_bvh;
 mod inspect;
 
@@ -49,6 +51,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Render one frame of a clip as a PNG file.
     Still(render::StillArgs),
+    /// Time the whole pipeline (sample, bend, deform, rasterize, PNG-encode into memory).
+    Bench(bench::BenchArgs),
 }
 
 /// Runs the parsed command line.
@@ -65,5 +69,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::ImportBvh(a) => import_bvh::import_bvh(&a),
         Command::Render(a) => render::render(&a),
         Command::Still(a) => render::still(&a),
+        Command::Bench(a) => bench::bench(&a),
     }
 }

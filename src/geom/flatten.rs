@@ -25,6 +25,9 @@ pub struct ChainMap<'a> {
     deformers: &'a [BoneDeform],
     bones: &'a [BoneId],
     starts: &'a [f32],
+    /// Every bone of the chain is straight: the map is affine within each bone, so a local
+    /// segment maps onto the segment between its mapped ends.
+    rigid: bool,
 }
 
 impl<'a> ChainMap<'a> {
@@ -39,10 +42,16 @@ impl<'a> ChainMap<'a> {
             !bones.is_empty() && bones.len() == starts.len(),
             "ChainMap: bad chain"
         );
+        let straight = |arc: &crate::bend::BoneArc| arc.bend() == 0.0;
+        let rigid = bones.iter().all(|b| {
+            let d = &deformers[b.index()];
+            straight(&d.arc) && d.blend.is_none_or(|(pair, _)| straight(&pair))
+        });
         ChainMap {
             deformers,
             bones,
             starts,
+            rigid,
         }
     }
 
@@ -211,6 +220,12 @@ impl Flattener<'_, '_> {
         self.arc.push(self.s);
     }
 
+    /// Emits `p` at local arc length `s`.
+    fn emit_at(&mut self, p: Vec2, s: f32) {
+        self.s = s;
+        self.emit(p);
+    }
+
     /// One local segment: cut at bone boundaries, each piece mapped through its own bone.
     fn segment(&mut self, a: Vec2, b: Vec2) {
         let d = b - a;
@@ -240,10 +255,15 @@ impl Flattener<'_, '_> {
             {
                 self.emit(ma);
             }
-            let mid = self.chain.map_in(k, (pa + pb) * 0.5);
             let s0 = self.s;
             let length = pa.distance(pb);
-            self.subdivide(k, [pa, pb], [ma, mb], mid, [s0, s0 + length], 0);
+            if self.chain.rigid {
+                // Nothing to subdivide: the mapped chord is the mapped segment.
+                self.emit_at(mb, s0 + length);
+            } else {
+                let mid = self.chain.map_in(k, (pa + pb) * 0.5);
+                self.subdivide(k, [pa, pb], [ma, mb], mid, [s0, s0 + length], 0);
+            }
             self.s = s0 + length;
             t0 = t1;
         }
@@ -259,8 +279,7 @@ impl Flattener<'_, '_> {
             .max(distance_to_segment(q3, m[0], m[1]));
         // A NaN error stops too: nothing finer would help.
         if err <= self.tol || err.is_nan() || depth >= MAX_DEPTH {
-            self.s = s[1];
-            self.emit(m[1]);
+            self.emit_at(m[1], s[1]);
             return;
         }
         let pm = (p[0] + p[1]) * 0.5;

@@ -1,9 +1,10 @@
 //! [`ClipRenderer`]: a clip solved, framed once over all its frames, and drawn frame by frame.
 
 use glam::Vec2;
-use tiny_skia::{Color, Pixmap, PixmapMut, Transform};
+use tiny_skia::{Pixmap, PixmapMut, Transform};
 
-use super::stage::{self, Caster, StagePlan};
+use super::frame::FrameScratch;
+use super::stage::{Caster, StagePlan};
 use crate::anim::{self, Pose};
 use crate::geom::{Bounds, DeformedFrame, PreparedRig, StrokePathError};
 use crate::rig2d::{ClipId, Rgba, Rig, YAxis};
@@ -13,6 +14,9 @@ use crate::solve::{BoneDeform, ClipBends, SolveOptions, deformers_into};
 pub const MAX_SIDE: u32 = 16_384;
 /// Largest canvas area in pixels (256 MiB of RGBA).
 pub const MAX_PIXELS: u64 = 1 << 26;
+/// Frames of a looping clip are drawn up to here (its later cycles): below 2^24 a frame
+/// number is exact as the `f32` time the clip is sampled at.
+pub const MAX_LOOPED_FRAME: usize = 1 << 24;
 
 /// Why a clip could not be rendered.
 #[derive(Debug, thiserror::Error)]
@@ -194,17 +198,19 @@ impl RenderSettings {
 /// straight row and a bent row are two renderers that differ only in their options.
 #[derive(Debug)]
 pub struct ClipRenderer<'r> {
-    rig: &'r Rig,
-    clip: ClipId,
-    bends: ClipBends,
-    prepared: PreparedRig,
-    settings: RenderSettings,
+    pub(super) rig: &'r Rig,
+    pub(super) clip: ClipId,
+    pub(super) bends: ClipBends,
+    pub(super) prepared: PreparedRig,
+    pub(super) settings: RenderSettings,
     scale: f32,
     /// The world point at the canvas centre (x relative to the root's x when following).
     centre: Vec2,
     follow: bool,
     root_x: Vec<f32>,
-    stage: StagePlan,
+    /// How far the root's x moves over one cycle of a looping clip (0 for other clips).
+    travel: f32,
+    pub(super) stage: StagePlan,
 }
 
 /// A frame's art and skeleton, measured while framing.
@@ -319,6 +325,17 @@ impl<'r> ClipRenderer<'r> {
         let m = settings.margin * w.min(h);
         let span = view.size().max(Vec2::splat(size * 1e-3));
         let scale = ((w - 2.0 * m).max(1.0) / span.x).min((h - 2.0 * m).max(1.0) / span.y);
+        let travel = if rig.clip(clip).looping() {
+            let root_at = |t: usize| {
+                anim::sample(rig, Some(clip), t as f32)
+                    .bones
+                    .first()
+                    .map_or(0.0, |b| b.start.x)
+            };
+            root_at(frames) - root_at(0)
+        } else {
+            0.0
+        };
         Ok(ClipRenderer {
             rig,
             clip,
@@ -329,11 +346,18 @@ impl<'r> ClipRenderer<'r> {
             centre: view.centre(),
             follow,
             root_x: surveys.iter().map(|s| s.root_x).collect(),
+            travel,
             stage,
         })
     }
 
-    /// Frames in the clip.
+    /// The rig drawn.
+    #[must_use]
+    pub fn rig(&self) -> &'r Rig {
+        self.rig
+    }
+
+    /// Frames in the clip (one cycle; see [`ClipRenderer::loops`] for the later ones).
     #[must_use]
     pub fn frames(&self) -> usize {
         self.bends.frames()
@@ -377,13 +401,22 @@ impl<'r> ClipRenderer<'r> {
 
     /// The world-to-pixel transform of `frame` (y flipped when the rig's y is up).
     ///
+    /// A later cycle of a looping clip is framed as the first, moved on by the clip's travel
+    /// per cycle: the character is drawn on the same pixels, and the ground's ticks slide on.
+    ///
     /// # Panics
-    /// If `frame` is outside the clip.
+    /// If `frame` is past the end of a clip that does not loop.
     #[must_use]
     pub fn transform(&self, frame: usize) -> Transform {
+        let n = self.frames();
+        let (cycle, local) = (frame / n, frame % n);
+        assert!(cycle == 0 || self.loops(), "frame {frame} is past the clip's end");
         let mut centre = self.centre;
         if self.follow {
-            centre.x += self.root_x[frame];
+            centre.x += self.root_x[local];
+        }
+        if cycle > 0 {
+            centre.x += cycle as f32 * self.travel;
         }
         let (w, h) = (self.settings.width as f32, self.settings.height as f32);
         let s = self.scale;
@@ -391,8 +424,8 @@ impl<'r> ClipRenderer<'r> {
         Transform::from_row(s, 0.0, 0.0, sy, 0.5 * w - s * centre.x, 0.5 * h - sy * centre.y)
     }
 
-    fn check_frame(&self, frame: usize) -> Result<(), RenderError> {
-        if frame < self.frames() {
+    pub(super) fn check_frame(&self, frame: usize) -> Result<(), RenderError> {
+        if frame < self.frames() || (self.loops() && frame < MAX_LOOPED_FRAME) {
             Ok(())
         } else {
             Err(RenderError::FrameOutOfRange {
@@ -407,40 +440,19 @@ impl<'r> ClipRenderer<'r> {
     /// # Errors
     /// [`RenderError::FrameOutOfRange`].
     pub fn deform(&self, frame: usize) -> Result<(Pose, Vec<BoneDeform>, DeformedFrame), RenderError> {
-        self.check_frame(frame)?;
-        let pose = anim::sample(self.rig, Some(self.clip), frame as f32);
-        let d = self.bends.deformers(self.rig, &pose, frame);
-        let art = self.prepared.deform(&d, self.settings.tolerance_px / self.scale);
-        Ok((pose, d, art))
+        let mut scratch = FrameScratch::default();
+        self.prepare(frame, &mut scratch)?;
+        Ok(scratch.into_parts())
     }
 
     /// Draws `frame` into a caller-owned pixmap of the settings' size: background, ground,
-    /// shadows, then the character.
+    /// shadows, then the character. [`ClipRenderer::render_with`] does the same reusing a
+    /// [`FrameScratch`].
     ///
     /// # Errors
     /// [`RenderError::FrameOutOfRange`] or [`RenderError::SizeMismatch`].
     pub fn render_into(&self, frame: usize, pixmap: &mut PixmapMut<'_>) -> Result<(), RenderError> {
-        let (w, h) = (self.settings.width, self.settings.height);
-        if pixmap.width() != w || pixmap.height() != h {
-            return Err(RenderError::SizeMismatch {
-                width: w,
-                height: h,
-                found_width: pixmap.width(),
-                found_height: pixmap.height(),
-            });
-        }
-        let (pose, _, art) = self.deform(frame)?;
-        let bg = self.settings.background;
-        pixmap.fill(Color::from_rgba8(bg.r, bg.g, bg.b, bg.a));
-        let transform = self.transform(frame);
-        if let Some(colour) = self.settings.ground {
-            stage::draw_ground(&self.stage, colour, transform, pixmap);
-        }
-        if self.settings.shadows {
-            stage::draw_shadows(&self.stage, &art, &pose, transform, pixmap);
-        }
-        super::draw_frame(&art, transform, pixmap);
-        Ok(())
+        self.render_with(frame, &mut FrameScratch::default(), pixmap)
     }
 
     /// [`ClipRenderer::render_into`] a [`Pixmap`].

@@ -10,9 +10,9 @@ pub enum PngCompression {
     /// fdeflate's fast mode with the Up filter: quick, and small for flat cartoon frames.
     #[default]
     Fast,
-    /// Balanced zlib compression with adaptive filters.
+    /// Balanced zlib compression with adaptive filters (`--png-compression default`).
     Balanced,
-    /// The smallest files, slowly.
+    /// The smallest files, slowly (`--png-compression best`).
     High,
 }
 
@@ -23,50 +23,99 @@ pub enum PngCompression {
 /// [`RenderError::Encode`] if the encoder fails (it writes to memory, so only on a size it
 /// cannot represent).
 pub fn encode_png(pixmap: &Pixmap, compression: PngCompression) -> Result<Vec<u8>, RenderError> {
-    let opaque = pixmap.pixels().iter().all(|p| p.alpha() == 255);
-    let data: Vec<u8> = if opaque {
-        // Premultiplied and straight colour agree where alpha is 255.
-        pixmap
-            .pixels()
-            .iter()
-            .flat_map(|p| [p.red(), p.green(), p.blue()])
-            .collect()
-    } else {
-        pixmap
-            .pixels()
-            .iter()
-            .flat_map(|p| {
-                let c = p.demultiply();
-                [c.red(), c.green(), c.blue(), c.alpha()]
-            })
-            .collect()
-    };
-    let mut out = Vec::with_capacity(data.len() / 8 + 1024);
-    {
-        let mut enc = png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
-        enc.set_color(if opaque {
-            png::ColorType::Rgb
-        } else {
-            png::ColorType::Rgba
-        });
-        enc.set_depth(png::BitDepth::Eight);
-        match compression {
-            PngCompression::Fast => {
-                enc.set_compression(png::Compression::Fast);
-                enc.set_filter(png::Filter::Up);
-            }
-            PngCompression::Balanced => enc.set_compression(png::Compression::Balanced),
-            PngCompression::High => enc.set_compression(png::Compression::High),
-        }
-        let mut writer = enc
-            .write_header()
-            .map_err(|e| RenderError::Encode(e.to_string()))?;
-        writer
-            .write_image_data(&data)
-            .map_err(|e| RenderError::Encode(e.to_string()))?;
-        writer.finish().map_err(|e| RenderError::Encode(e.to_string()))?;
-    }
+    let mut out = Vec::new();
+    encode_png_into(pixmap, compression, &mut Vec::new(), &mut out)?;
     Ok(out)
+}
+
+/// [`encode_png`] into `out` (cleared first), with `pixels` as the buffer of the converted
+/// pixels: a caller that keeps both from frame to frame allocates nothing after the first.
+///
+/// # Errors
+/// As [`encode_png`].
+pub fn encode_png_into(
+    pixmap: &Pixmap,
+    compression: PngCompression,
+    pixels: &mut Vec<u8>,
+    out: &mut Vec<u8>,
+) -> Result<(), RenderError> {
+    let opaque = straight_rgb(pixmap, pixels) || {
+        straight_rgba(pixmap, pixels);
+        false
+    };
+    out.clear();
+    out.reserve(pixels.len() / 16 + 1024);
+    let mut enc = png::Encoder::new(&mut *out, pixmap.width(), pixmap.height());
+    enc.set_color(if opaque {
+        png::ColorType::Rgb
+    } else {
+        png::ColorType::Rgba
+    });
+    enc.set_depth(png::BitDepth::Eight);
+    match compression {
+        PngCompression::Fast => {
+            enc.set_compression(png::Compression::Fast);
+            enc.set_filter(png::Filter::Up);
+        }
+        PngCompression::Balanced => enc.set_compression(png::Compression::Balanced),
+        PngCompression::High => enc.set_compression(png::Compression::High),
+    }
+    let fail = |e: png::EncodingError| RenderError::Encode(e.to_string());
+    let mut writer = enc.write_header().map_err(fail)?;
+    writer.write_image_data(pixels).map_err(fail)?;
+    writer.finish().map_err(fail)
+}
+
+/// The pixmap as `r, g, b, ...` into `out`, and whether every pixel is opaque (when one is
+/// not, `out` is left unfinished). Premultiplied and straight colour agree where alpha is 255.
+fn straight_rgb(pixmap: &Pixmap, out: &mut Vec<u8>) -> bool {
+    out.clear();
+    out.resize(pixmap.pixels().len() * 3, 0);
+    let row = pixmap.width() as usize * 4;
+    // Row by row, so that a translucent frame stops early.
+    for (src, dst) in pixmap
+        .data()
+        .chunks_exact(row)
+        .zip(out.chunks_exact_mut(row / 4 * 3))
+    {
+        if !rgb_row(src, dst) {
+            return false;
+        }
+    }
+    true
+}
+
+/// One row of RGBA as RGB; whether every alpha in it is 255. Four pixels (16 bytes in, 12 out)
+/// at a time as words: this runs over every pixel of every frame.
+fn rgb_row(src: &[u8], dst: &mut [u8]) -> bool {
+    let (quads, rest) = src.as_chunks::<16>();
+    let (out_quads, out_rest) = dst.as_chunks_mut::<12>();
+    let mut all = u32::MAX;
+    for (q, o) in quads.iter().zip(out_quads) {
+        let word = |i: usize| u32::from_le_bytes([q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]]);
+        let (p0, p1, p2, p3) = (word(0), word(1), word(2), word(3));
+        all &= p0 & p1 & p2 & p3;
+        // r0 g0 b0 r1 | g1 b1 r2 g2 | b2 r3 g3 b3
+        o[0..4].copy_from_slice(&((p0 & 0x00ff_ffff) | (p1 << 24)).to_le_bytes());
+        o[4..8].copy_from_slice(&(((p1 >> 8) & 0xffff) | (p2 << 16)).to_le_bytes());
+        o[8..12].copy_from_slice(&(((p2 >> 16) & 0xff) | (p3 << 8)).to_le_bytes());
+    }
+    let mut alpha = (all >> 24) as u8;
+    for (s, d) in rest.chunks_exact(4).zip(out_rest.chunks_exact_mut(3)) {
+        d.copy_from_slice(&s[..3]);
+        alpha &= s[3];
+    }
+    alpha == 255
+}
+
+/// The pixmap demultiplied as `r, g, b, a, ...` into `out`.
+fn straight_rgba(pixmap: &Pixmap, out: &mut Vec<u8>) {
+    out.clear();
+    out.reserve(pixmap.data().len());
+    for p in pixmap.pixels() {
+        let c = p.demultiply();
+        out.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+    }
 }
 
 #[cfg(test)]
@@ -101,6 +150,59 @@ mod tests {
             "{:?}",
             &data[..4]
         );
+    }
+
+    #[test]
+    fn reused_buffers_give_the_bytes_of_fresh_ones() {
+        let mut translucent = Pixmap::new(5, 4).unwrap();
+        translucent.fill(tiny_skia::Color::from_rgba8(9, 8, 7, 100));
+        let mut opaque = Pixmap::new(4, 3).unwrap();
+        opaque.fill(tiny_skia::Color::from_rgba8(90, 80, 70, 255));
+        let (mut pixels, mut out) = (Vec::new(), Vec::new());
+        // Each encoding after another of another size and kind.
+        for p in [&translucent, &opaque, &translucent, &opaque] {
+            for c in [
+                PngCompression::Fast,
+                PngCompression::Balanced,
+                PngCompression::High,
+            ] {
+                encode_png_into(p, c, &mut pixels, &mut out).unwrap();
+                assert_eq!(out, encode_png(p, c).unwrap());
+            }
+        }
+        let (kind, data) = decode(&out);
+        assert_eq!((kind, &data[..3]), (png::ColorType::Rgb, &[90u8, 80, 70][..]));
+    }
+
+    #[test]
+    fn rows_convert_in_fours_and_in_the_rest_alike() {
+        // Widths with 0 to 3 pixels left over after the groups of four.
+        for width in [1u32, 4, 5, 6, 7, 9] {
+            let mut p = Pixmap::new(width, 2).unwrap();
+            for (i, px) in p.pixels_mut().iter_mut().enumerate() {
+                let v = (i * 37 % 251) as u8;
+                *px = tiny_skia::PremultipliedColorU8::from_rgba(v, v / 2, 255 - v, 255).unwrap();
+            }
+            let (kind, data) = decode(&encode_png(&p, PngCompression::Fast).unwrap());
+            assert_eq!(kind, png::ColorType::Rgb, "width {width}");
+            let want: Vec<u8> = p
+                .pixels()
+                .iter()
+                .flat_map(|c| [c.red(), c.green(), c.blue()])
+                .collect();
+            assert_eq!(data, want, "width {width}");
+        }
+    }
+
+    #[test]
+    fn one_translucent_pixel_late_in_the_frame_makes_it_rgba() {
+        let mut p = Pixmap::new(3, 3).unwrap();
+        p.fill(tiny_skia::Color::from_rgba8(10, 20, 30, 255));
+        p.pixels_mut()[7] = tiny_skia::PremultipliedColorU8::from_rgba(5, 5, 5, 10).unwrap();
+        let (kind, data) = decode(&encode_png(&p, PngCompression::Fast).unwrap());
+        assert_eq!(kind, png::ColorType::Rgba);
+        assert_eq!(&data[..4], &[10, 20, 30, 255]);
+        assert_eq!(data[7 * 4 + 3], 10);
     }
 
     #[test]

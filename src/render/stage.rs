@@ -86,18 +86,29 @@ impl Caster {
     }
 }
 
-/// Draws the ground line across the canvas and its tick marks, through `transform`.
-pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, pixmap: &mut PixmapMut<'_>) {
-    let (w, h) = (pixmap.width() as f32, pixmap.height() as f32);
+/// The ground line and its tick marks on one frame, in pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct GroundMarks {
+    /// The line across the canvas, `[left, top, right, bottom]`.
+    pub line: [f32; 4],
+    /// Line weight of the ticks.
+    pub weight: f32,
+    /// Each tick from the line down: `[x0, y0, x1, y1]`.
+    pub ticks: Vec<[f32; 4]>,
+}
+
+/// Where the ground is drawn on a `w` x `h` canvas through `transform`.
+pub(crate) fn ground_marks(plan: &StagePlan, transform: Transform, w: f32, h: f32) -> GroundMarks {
     let scale = transform.sx.abs();
     let mut at = Point::from_xy(0.0, plan.ground);
     transform.map_point(&mut at);
     let gy = at.y;
     let weight = (plan.height * scale * 0.008).max(1.0);
-    let paint = super::paint(colour);
-    if let Some(r) = Rect::from_ltrb(0.0, gy - 0.5 * weight, w, gy + 0.5 * weight) {
-        pixmap.fill_rect(r, &paint, Transform::identity(), None);
-    }
+    let mut marks = GroundMarks {
+        line: [0.0, gy - 0.5 * weight, w, gy + 0.5 * weight],
+        weight,
+        ticks: Vec::new(),
+    };
     // Ticks at multiples of the spacing in world x, so they slide under a followed walker.
     let inverse = transform.invert().unwrap_or_default();
     let (mut left, mut right) = (Point::from_xy(0.0, gy), Point::from_xy(w, gy));
@@ -106,11 +117,10 @@ pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, 
     let (x0, x1) = (left.x.min(right.x), left.x.max(right.x));
     let spacing = plan.spacing;
     if spacing <= 0.0 || spacing.is_nan() || ((x1 - x0) / spacing) > 10_000.0 {
-        return;
+        return marks;
     }
     let depth = (plan.height * scale * 0.035).max(2.0);
     let lean = 0.6 * depth;
-    let mut pb = PathBuilder::new();
     let first = (x0 / spacing).floor() as i64 - 1;
     let last = (x1 / spacing).ceil() as i64 + 1;
     for k in first..=last {
@@ -120,17 +130,80 @@ pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, 
             continue;
         }
         // A short hatch below the line, leaning back like a cartoon's ground marks.
-        pb.move_to(p.x, gy);
-        pb.line_to(p.x - lean, (gy + depth).min(h + depth));
+        marks
+            .ticks
+            .push([p.x, gy, p.x - lean, (gy + depth).min(h + depth)]);
+    }
+    marks
+}
+
+/// Draws the ground line across the canvas and its tick marks, through `transform`.
+pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, pixmap: &mut PixmapMut<'_>) {
+    let (w, h) = (pixmap.width() as f32, pixmap.height() as f32);
+    let marks = ground_marks(plan, transform, w, h);
+    let paint = super::paint(colour);
+    let [l, t, r, b] = marks.line;
+    if let Some(rect) = Rect::from_ltrb(l, t, r, b) {
+        pixmap.fill_rect(rect, &paint, Transform::identity(), None);
+    }
+    let mut pb = PathBuilder::new();
+    for [x0, y0, x1, y1] in &marks.ticks {
+        pb.move_to(*x0, *y0);
+        pb.line_to(*x1, *y1);
     }
     if let Some(path) = pb.finish() {
         let stroke = tiny_skia::Stroke {
-            width: weight,
+            width: marks.weight,
             line_cap: tiny_skia::LineCap::Round,
             ..tiny_skia::Stroke::default()
         };
         pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
     }
+}
+
+/// A contact shadow on one frame, in pixels: an ellipse filled with a radial gradient.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ShadowOval {
+    /// Centre.
+    pub centre: [f32; 2],
+    /// Radii.
+    pub radii: [f32; 2],
+    /// The gradient from the centre out: offset, then straight RGBA from 0 to 1.
+    pub stops: [(f32, [f32; 4]); 3],
+}
+
+/// The shadows under the casters of one frame, through `transform`.
+pub(crate) fn shadow_ovals(
+    plan: &StagePlan,
+    frame: &DeformedFrame,
+    pose: &Pose,
+    transform: Transform,
+) -> impl Iterator<Item = ShadowOval> {
+    let scale = transform.sx.abs();
+    plan.casters.iter().filter_map(move |c| {
+        let f = c.measure(frame, pose, plan.up);
+        let (centre, rx, ry, alpha) = shadow_shape(plan, f)?;
+        let mut p = Point::from_xy(centre, plan.ground);
+        transform.map_point(&mut p);
+        let (rx, ry) = (rx * scale, ry * scale);
+        if !(rx >= 0.5 && ry >= 0.25) {
+            return None;
+        }
+        let (r, g, b, a) = SHADOW;
+        let colour = |k: f32| {
+            [
+                r as f32 / 255.0,
+                g as f32 / 255.0,
+                b as f32 / 255.0,
+                a * alpha * k,
+            ]
+        };
+        Some(ShadowOval {
+            centre: [p.x, p.y],
+            radii: [rx, ry],
+            stops: [(0.0, colour(1.0)), (0.55, colour(0.75)), (1.0, colour(0.0))],
+        })
+    })
 }
 
 /// Draws a soft elliptical shadow on the ground under each caster.
@@ -141,32 +214,16 @@ pub(crate) fn draw_shadows(
     transform: Transform,
     pixmap: &mut PixmapMut<'_>,
 ) {
-    let scale = transform.sx.abs();
-    for c in &plan.casters {
-        let f = c.measure(frame, pose, plan.up);
-        let Some((centre, rx, ry, alpha)) = shadow_shape(plan, f) else {
-            continue;
-        };
-        let mut p = Point::from_xy(centre, plan.ground);
-        transform.map_point(&mut p);
-        let (rx, ry) = (rx * scale, ry * scale);
-        if !(rx >= 0.5 && ry >= 0.25) {
-            continue;
-        }
-        let (r, g, b, a) = SHADOW;
-        let colour = |k: f32| {
-            Color::from_rgba(
-                r as f32 / 255.0,
-                g as f32 / 255.0,
-                b as f32 / 255.0,
-                a * alpha * k,
-            )
-        };
-        let stops = vec![
-            GradientStop::new(0.0, colour(1.0).unwrap_or(Color::TRANSPARENT)),
-            GradientStop::new(0.55, colour(0.75).unwrap_or(Color::TRANSPARENT)),
-            GradientStop::new(1.0, colour(0.0).unwrap_or(Color::TRANSPARENT)),
-        ];
+    for oval in shadow_ovals(plan, frame, pose, transform) {
+        let [x, y] = oval.centre;
+        let [rx, ry] = oval.radii;
+        let stops = oval
+            .stops
+            .iter()
+            .map(|&(at, [r, g, b, a])| {
+                GradientStop::new(at, Color::from_rgba(r, g, b, a).unwrap_or(Color::TRANSPARENT))
+            })
+            .collect();
         let Some(shader) = RadialGradient::new(
             Point::from_xy(0.0, 0.0),
             0.0,
@@ -174,7 +231,7 @@ pub(crate) fn draw_shadows(
             1.0,
             stops,
             SpreadMode::Pad,
-            Transform::from_row(rx, 0.0, 0.0, ry, p.x, p.y),
+            Transform::from_row(rx, 0.0, 0.0, ry, x, y),
         ) else {
             continue;
         };
@@ -183,8 +240,8 @@ pub(crate) fn draw_shadows(
             anti_alias: true,
             ..Paint::default()
         };
-        if let Some(oval) = Rect::from_xywh(p.x - rx, p.y - ry, 2.0 * rx, 2.0 * ry)
-            && let Some(path) = PathBuilder::from_oval(oval)
+        if let Some(rect) = Rect::from_xywh(x - rx, y - ry, 2.0 * rx, 2.0 * ry)
+            && let Some(path) = PathBuilder::from_oval(rect)
         {
             pixmap.fill_path(
                 &path,
