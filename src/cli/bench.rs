@@ -47,6 +47,9 @@ pub struct BenchArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
+    /// Skip the `compare --gif` equivalent (48 frames of two 256x512 cells into one GIF).
+    #[arg(long)]
+    no_compare_gif: bool,
     /// Also write what every frame draws, as shapes in pixels (JSON), for another 2D library
     /// to draw the same frames (bench/pycairo_walk.py).
     #[arg(long, value_name = "FILE.json")]
@@ -114,7 +117,11 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         let per_frame = run(0..frames)?;
         Ok((per_frame, start.elapsed()))
     })?;
-    let gif = pool.install(|| compare_gif(&rig, clip, threads))?;
+    let gif = if a.no_compare_gif {
+        None
+    } else {
+        Some(pool.install(|| compare_gif(&rig, clip, threads))?)
+    };
     let budget = Duration::from_millis(300);
     let bend = time_bend_solve(&rig, clip, &options, budget);
     let realtime = time_realtime(&rig, clip, budget);
@@ -154,13 +161,13 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
             "ns_per_tick": realtime.ns_per_tick,
             "ticks_per_second": realtime.ticks_per_second,
         },
-        "compare_gif": {
+        "compare_gif": gif.map(|gif| json!({
             "frames": GIF_FRAMES,
             "cell": [GIF_CELL.0, GIF_CELL.1],
             "size": [gif.size.0, gif.size.1],
             "seconds": gif.time.as_secs_f64(),
             "bytes": gif.bytes,
-        },
+        })),
         "peak_rss_mb": peak_rss_mb(),
     });
     let mut out = std::io::stdout().lock();
@@ -319,17 +326,19 @@ fn print_text(out: &mut impl Write, r: &serde_json::Value) -> std::io::Result<()
         f(&rt["ticks_per_second"]) / 1e6
     )?;
     let g = &r["compare_gif"];
-    writeln!(
-        out,
-        "  compare --gif     {:8.3} s for {} frames of two {}x{} cells, {}x{} GIF of {:.0} KiB",
-        f(&g["seconds"]),
-        g["frames"],
-        g["cell"][0],
-        g["cell"][1],
-        g["size"][0],
-        g["size"][1],
-        f(&g["bytes"]) / 1024.0
-    )?;
+    if !g.is_null() {
+        writeln!(
+            out,
+            "  compare --gif     {:8.3} s for {} frames of two {}x{} cells, {}x{} GIF of {:.0} KiB",
+            f(&g["seconds"]),
+            g["frames"],
+            g["cell"][0],
+            g["cell"][1],
+            g["size"][0],
+            g["size"][1],
+            f(&g["bytes"]) / 1024.0
+        )?;
+    }
     match r["peak_rss_mb"].as_f64() {
         Some(mb) => writeln!(out, "  peak memory       {mb:8.1} MB (VmHWM)"),
         None => writeln!(out, "  peak memory       not known on this system"),

@@ -220,3 +220,95 @@ impl ClipRenderer<'_> {
         self.paint(scratch, pixmap)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::{RenderSettings, encode_png};
+    use crate::solve::SolveOptions;
+
+    fn walker() -> crate::Rig {
+        crate::Rig::from_json(include_str!("../../examples/walk_cycle/walker.json")).unwrap()
+    }
+
+    #[test]
+    fn a_reused_worker_draws_the_pixels_of_a_fresh_render() {
+        let rig = walker();
+        let clip = rig.clip_id("walk").unwrap();
+        let settings = RenderSettings {
+            width: 80,
+            height: 96,
+            ..RenderSettings::default()
+        };
+        let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).unwrap();
+        let mut w = FrameWorker::new(&r).unwrap();
+        // Out of order, so that every frame follows one with other art in the buffers.
+        for t in [17, 3, 27, 0, 9, 3] {
+            let fresh = r.frame_pixmap(t).unwrap();
+            assert_eq!(w.render(&r, t).unwrap().data(), fresh.data(), "frame {t}");
+            let png = w.encode(crate::render::PngCompression::Fast).unwrap().to_vec();
+            assert_eq!(
+                png,
+                encode_png(&fresh, crate::render::PngCompression::Fast).unwrap()
+            );
+        }
+    }
+
+    #[test]
+    fn a_later_cycle_puts_the_character_on_the_pixels_of_the_first() {
+        let rig = walker();
+        let clip = rig.clip_id("walk").unwrap();
+        let settings = RenderSettings {
+            width: 96,
+            height: 96,
+            ground: None,
+            shadows: false,
+            ..RenderSettings::default()
+        };
+        let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).unwrap();
+        assert!(r.loops() && r.follows(), "the walk travels and is followed");
+        let n = r.frames();
+        let (mut a, mut b) = (FrameScratch::default(), FrameScratch::default());
+        for t in [0, 5, n - 1] {
+            let first = r.frame_pixmap(t).unwrap();
+            let third = r.frame_pixmap(t + 2 * n).unwrap();
+            // The character travelled two cycles on and the camera with it.
+            r.prepare(t, &mut a).unwrap();
+            r.prepare(t + 2 * n, &mut b).unwrap();
+            let moved = b.pose().bones[0].start.x - a.pose().bones[0].start.x;
+            assert!(moved > 1.0, "frame {t}: the root moved {moved}");
+            let off = first
+                .data()
+                .iter()
+                .zip(third.data())
+                .filter(|(x, y)| x.abs_diff(**y) > 2)
+                .count();
+            assert!(off <= 4, "frame {t}: {off} channels differ");
+        }
+        // The bends of a later cycle are the first cycle's.
+        r.bend_into(&mut b);
+        r.prepare(n - 1, &mut a).unwrap();
+        let bent = |s: &FrameScratch| s.deformers().iter().map(|d| d.arc.bend()).collect::<Vec<_>>();
+        assert_eq!(bent(&a), bent(&b));
+    }
+
+    #[test]
+    fn a_clip_that_does_not_loop_ends_at_its_last_frame() {
+        let rig = walker();
+        let clip = rig.clip_id("throw").unwrap();
+        let r = ClipRenderer::new(
+            &rig,
+            clip,
+            &SolveOptions::default(),
+            &RenderSettings::cell(32, 32),
+        )
+        .unwrap();
+        assert!(!r.loops());
+        let n = r.frames();
+        assert!(r.frame_pixmap(n - 1).is_ok());
+        assert!(matches!(
+            r.sample_into(n, &mut FrameScratch::default()),
+            Err(RenderError::FrameOutOfRange { frame, frames }) if frame == n && frames == n
+        ));
+    }
+}

@@ -5,6 +5,8 @@ mod bad_inputs;
 mod bend_vectors;
 mod bvh_import;
 mod cli_import_bvh;
+#[cfg(feature = "cli")]
+mod cli_parallel;
 mod cli_render;
 mod curves_cli;
 mod format_doc;
