@@ -7,6 +7,7 @@
 use std::time::{Duration, Instant};
 
 use crate::anim::{self, Pose};
+use crate::bend::{self, BendParams, BoneMotion};
 use crate::realtime::{RealtimeBender, RealtimeOptions};
 use crate::render::{ClipRenderer, FrameWorker, PngCompression, RenderError, encode_png_into};
 use crate::rig2d::{ClipId, Rig};
@@ -79,8 +80,11 @@ pub struct BendTiming {
     pub bones: usize,
     /// Frames solved per pass.
     pub frames: usize,
-    /// Nanoseconds per bone per frame of the frame rule alone (the paper's math with the
-    /// child skew and the hyperextended pairs), on poses sampled beforehand.
+    /// Nanoseconds per bone per frame of the paper's math alone ([`bend::solve`](crate::bend::solve):
+    /// steps 1 to 9 with the child skew), on joint motions read off the poses beforehand.
+    pub math_ns_per_bone_frame: f64,
+    /// Nanoseconds per bone per frame of the frame rule (the math, plus the hinge checks and
+    /// hyperextended pairs), on poses sampled beforehand.
     pub ns_per_bone_frame: f64,
     /// Nanoseconds per bone per frame of a whole clip's solve ([`ClipBends::solve`]: the
     /// sampling of every pose, the frame rule, smoothing and overrides).
@@ -109,6 +113,35 @@ pub fn time_bend_solve(rig: &Rig, clip: ClipId, options: &SolveOptions, budget: 
         .collect();
     let mut out = vec![BoneFrame::STILL; nb];
     let cells = (nb * frames).max(1) as f64;
+    // Each bone's motion on each frame, and its settings, for the math alone.
+    let mut motions = Vec::with_capacity(nb * frames);
+    for t in 0..frames {
+        let (now, next) = (&poses[t], &poses[t + 1]);
+        for b in rig.bendable_bones() {
+            let s = rig.bone(b).bend().expect("a bendable bone has bend settings");
+            let motion = BoneMotion {
+                j1: now.bone(b).start,
+                j2: now.bone(b).end,
+                j2_next: next.bone(b).end,
+                j3: s.child.map(|c| now.bone(c).end),
+            };
+            let params = BendParams {
+                b_max: options.b_max.unwrap_or(s.b_max),
+                v_max: options.v_max.unwrap_or(s.v_max),
+                alpha: s.alpha,
+                child_bias: s.child_bias,
+                front: s.front,
+                fps: rig.fps(),
+                curve,
+            };
+            motions.push((motion, params));
+        }
+    }
+    let math = repeat_median(budget, || {
+        for (m, p) in &motions {
+            std::hint::black_box(bend::solve(std::hint::black_box(m), p));
+        }
+    });
     let rule = repeat_median(budget, || {
         for t in 0..frames {
             solver.solve_frame(&poses[t], Some((&poses[t + 1], true)), rig.fps(), &mut out);
@@ -121,6 +154,7 @@ pub fn time_bend_solve(rig: &Rig, clip: ClipId, options: &SolveOptions, budget: 
     BendTiming {
         bones: nb,
         frames,
+        math_ns_per_bone_frame: math.as_nanos() as f64 / cells,
         ns_per_bone_frame: rule.as_nanos() as f64 / cells,
         clip_ns_per_bone_frame: whole.as_nanos() as f64 / cells,
     }
@@ -287,7 +321,9 @@ mod tests {
         let clip = rig.clip_id("swing").unwrap();
         let t = time_bend_solve(&rig, clip, &SolveOptions::default(), Duration::ZERO);
         assert_eq!((t.bones, t.frames), (4, 16));
-        assert!(t.ns_per_bone_frame > 0.0 && t.clip_ns_per_bone_frame > 0.0);
+        assert!(
+            t.math_ns_per_bone_frame > 0.0 && t.ns_per_bone_frame > 0.0 && t.clip_ns_per_bone_frame > 0.0
+        );
         let r = time_realtime(&rig, clip, Duration::ZERO);
         assert_eq!(r.bones_per_tick, 4);
     }

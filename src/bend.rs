@@ -150,7 +150,9 @@ impl Curve {
     #[must_use]
     pub fn magnitude(self, gamma: f32) -> f32 {
         match self {
-            Curve::Paper => (1.0 - (4.0 * gamma).cos()) / 2.0,
+            // (1 - cos 4 gamma) / 2, written as the square it equals: one sine, which the solve
+            // shares with its sign rule, and no cancellation near the zeros.
+            Curve::Paper => (2.0 * gamma).sin().powi(2),
             Curve::Sin2 => (2.0 * gamma).sin().abs(),
             Curve::Smoothstep => {
                 let x = half_lobe(gamma);
@@ -255,7 +257,13 @@ pub fn child_skew(a: Vec2, j2: Vec2, j3: Vec2, alpha: f32, child_bias: f32) -> (
 /// `gamma` and the signed `raw` value for a motion direction `theta` and a skew (steps 5-7).
 #[must_use]
 pub fn interpolate(theta: f32, skew: f32, curve: Curve) -> (f32, f32) {
-    let t = theta.rem_euclid(PI);
+    // theta mod pi. For the solve's theta, in [0, 2 pi), the remainder is one exact subtraction
+    // (what `rem_euclid` gives, without its division).
+    let t = if (0.0..TAU).contains(&theta) {
+        if theta >= PI { theta - PI } else { theta }
+    } else {
+        theta.rem_euclid(PI)
+    };
     let gamma = if FRAC_PI_4 < t && t < 3.0 * FRAC_PI_4 {
         theta + skew
     } else {
@@ -269,7 +277,12 @@ pub fn interpolate(theta: f32, skew: f32, curve: Curve) -> (f32, f32) {
     } else {
         0.0
     };
-    (gamma, sign * curve.magnitude(gamma))
+    let magnitude = match curve {
+        // Curve::magnitude's own formula, on the sine already taken.
+        Curve::Paper => s.powi(2),
+        _ => curve.magnitude(gamma),
+    };
+    (gamma, sign * magnitude)
 }
 
 /// Solves one bone on one frame: the spec's steps 1 to 9.
@@ -295,8 +308,10 @@ pub fn solve(motion: &BoneMotion, params: &BendParams) -> BendSolution {
     let speed = moved * params.fps;
     // 3. Direction of motion, measured from the bone toward its front.
     let b = delta / moved;
-    let theta = b.dot(n).atan2(b.dot(a)).rem_euclid(TAU);
-    // rem_euclid can round up to exactly TAU for tiny negative angles.
+    // atan2 gives (-pi, pi]: into [0, 2 pi) as `rem_euclid(TAU)` would, without its division.
+    let theta = b.dot(n).atan2(b.dot(a));
+    let theta = if theta < 0.0 { theta + TAU } else { theta };
+    // The sum can round up to exactly TAU for tiny negative angles.
     let theta = if theta >= TAU { 0.0 } else { theta };
     // 4. Child influence.
     let (phi, skew) = match motion.j3 {

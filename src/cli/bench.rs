@@ -113,10 +113,12 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
     let (per_frame, wall) = pool.install(|| -> anyhow::Result<_> {
         // Every thread's pixmap and buffers touched once before the clock starts.
         run(0..2 * threads)?;
-        let start = Instant::now();
+        let (start, cpu_start) = (Instant::now(), cpu_seconds());
         let per_frame = run(0..frames)?;
-        Ok((per_frame, start.elapsed()))
+        let cpu = cpu_start.zip(cpu_seconds()).map(|(a, b)| b - a);
+        Ok((per_frame, (start.elapsed(), cpu)))
     })?;
+    let (wall, cpu) = wall;
     let gif = if a.no_compare_gif {
         None
     } else {
@@ -149,12 +151,16 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         "png_compression": format!("{compression:?}").to_lowercase(),
         "fps": fps,
         "wall_s": wall.as_secs_f64(),
+        // CPU time of the whole process over the frames (every thread), from the kernel's
+        // count in 1/100 s: what a frame costs a core, whatever else shares the machine.
+        "cpu_ms_per_frame": cpu.map(|c| 1e3 * c / frames as f64),
         "setup_ms": ms(setup),
         "stages_ms": stages,
         "png_kib_mean": png_kib,
         "bendable_bones": bend.bones,
         "strokes": rig.strokes().len(),
-        "bend_ns_per_bone_frame": bend.ns_per_bone_frame,
+        "bend_ns_per_bone_frame": bend.math_ns_per_bone_frame,
+        "frame_rule_ns_per_bone_frame": bend.ns_per_bone_frame,
         "clip_solve_ns_per_bone_frame": bend.clip_ns_per_bone_frame,
         "realtime": {
             "bends_per_tick": realtime.bones_per_tick,
@@ -181,6 +187,17 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
 
 fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
+}
+
+/// User and system CPU seconds of this process so far, every thread (Linux); `None` elsewhere.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The fields after the command name, which is in parentheses and may hold spaces.
+    let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
+    let ticks = |i: usize| fields.get(i)?.parse::<f64>().ok();
+    // utime and stime are fields 14 and 15 of the line: 11 and 12 after the name. Linux counts
+    // them in USER_HZ, 100 a second on every architecture it exports to user space.
+    Some((ticks(11)? + ticks(12)?) / 100.0)
 }
 
 /// The highest resident set of this process in MB (Linux `VmHWM`); `None` elsewhere.
@@ -298,6 +315,13 @@ fn print_text(out: &mut impl Write, r: &serde_json::Value) -> std::io::Result<()
         f(&r["wall_s"]),
         f(&r["setup_ms"])
     )?;
+    if let Some(cpu) = r["cpu_ms_per_frame"].as_f64() {
+        writeln!(
+            out,
+            "  CPU per frame     {cpu:8.2} ms of one core, all stages ({:.0} frames/s a core)",
+            1e3 / cpu
+        )?;
+    }
     let stages = &r["stages_ms"];
     let parts: Vec<String> = STAGES
         .iter()
@@ -312,9 +336,11 @@ fn print_text(out: &mut impl Write, r: &serde_json::Value) -> std::io::Result<()
     )?;
     writeln!(
         out,
-        "  bend solve        {:8.1} ns per bone-frame ({} bendable bones; whole clip solve {:.1} ns)",
+        "  bend solve        {:8.1} ns per bone-frame, the math alone ({} bendable bones; with the \
+         hinge rules {:.1} ns; a whole clip's solve with sampling and smoothing {:.1} ns)",
         f(&r["bend_ns_per_bone_frame"]),
         r["bendable_bones"],
+        f(&r["frame_rule_ns_per_bone_frame"]),
         f(&r["clip_solve_ns_per_bone_frame"])
     )?;
     let rt = &r["realtime"];
