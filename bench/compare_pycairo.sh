@@ -50,5 +50,9 @@ row(f"pycairo, {threads} processes", cn)
 print(f"  ratio toonbend ({threads} threads) / pycairo (1 process):          {tb['fps'] / c1['fps']:6.1f}x")
 print(f"  ratio toonbend / pycairo, both {threads}-way, PNG default:         {tbd['fps'] / cn['fps']:6.1f}x")
 print(f"  ratio toonbend / pycairo, one thread each:                {tb1['fps'] / c1['fps']:6.1f}x")
-print(f"  draw only, one thread: toonbend raster {s['raster']:.2f} ms vs cairo {c1['draw_ms']:.2f} ms")
+s1 = tb1["stages_ms"]
+print(f"  one thread, median ms per frame: toonbend raster {s1['raster']:.2f} + PNG {s1['encode']:.2f}, "
+      f"cairo draw {c1['draw_ms']:.2f} + PNG {c1['encode_ms']:.2f}")
+if tb.get("cpu_ms_per_frame"):
+    print(f"  toonbend CPU per frame ({threads} threads): {tb['cpu_ms_per_frame']:.2f} ms of one core")
 EOF

@@ -16,7 +16,7 @@ use toonbend::render::{ClipRenderer, FrameWorker, RenderSettings};
 use toonbend::{ClipId, Rig, SolveOptions};
 
 use super::common::{bad_input, choose_clip, load_rig};
-use super::frames::{ordered, pool, thread_count};
+use super::frames::{GifShare, ordered, pool, thread_count};
 use super::output::{PendingFile, Size, check_extension, check_output, parse_size};
 use super::render::{PngArgs, parse_threads};
 
@@ -238,17 +238,18 @@ fn compare_gif(rig: &Rig, clip: ClipId, threads: usize) -> anyhow::Result<GifRun
         GifOptions::default(),
     )?;
     let (n, looping) = (straight.frames(), straight.loops());
+    let share = GifShare::default();
     ordered(
         0..GIF_FRAMES,
         4 * threads,
-        || Ok((FrameWorker::new(&straight)?, FrameWorker::new(&bent)?)),
-        |(ws, wb), t| {
+        || Ok((FrameWorker::new(&straight)?, FrameWorker::new(&bent)?, None)),
+        |(ws, wb, local), t| {
             let t = if looping { t } else { t % n };
             let left = ws.render(&straight, t)?;
             let right = wb.render(&bent, t)?;
-            Ok(side.compose(left, right)?)
+            share.prepare(local, &side.compose(left, right)?, false)
         },
-        |_, frame| Ok(gif.push(&frame)?),
+        |_, mut frame| share.push(&mut gif, &mut frame),
     )?;
     let bytes = gif.finish()?.len();
     Ok(GifRun {

@@ -1,10 +1,14 @@
 //! Frames on every core: a thread pool of the size asked, and an ordered pipeline whose memory
 //! does not grow with the clip's length.
 
+use std::io::Write;
 use std::ops::Range;
+use std::sync::OnceLock;
 
 use anyhow::Context;
 use rayon::prelude::*;
+use tiny_skia::Pixmap;
+use toonbend::figure::{EncodedGifFrame, GifFrameEncoder, GifWriter};
 
 /// `--threads N`: the number asked, or every core.
 pub fn thread_count(asked: Option<usize>) -> usize {
@@ -73,6 +77,58 @@ pub fn ordered<S, T: Send>(
         }
     }
     Ok(())
+}
+
+/// A drawn frame on its way to the animation writers: its pixels (for an APNG, or a GIF whose
+/// palette is not built yet) and its GIF frame, encoded by the thread that drew it.
+pub struct AnimFrame {
+    /// The pixels, when a writer still needs them.
+    pub pixmap: Option<Pixmap>,
+    /// The GIF frame, once the palette is known.
+    pub gif: Option<EncodedGifFrame>,
+}
+
+/// Hands a GIF's frame encoder from the writer to the threads once its palette is built, so
+/// that compositing, palette mapping and compression run in parallel; the file's bytes are the
+/// same whoever encodes a frame.
+#[derive(Default)]
+pub struct GifShare {
+    encoder: OnceLock<GifFrameEncoder>,
+}
+
+impl GifShare {
+    /// In a worker: the frame for the writers. `keep_pixels` keeps the pixels for another
+    /// writer; `local` is the thread's own copy of the encoder.
+    pub fn prepare(
+        &self,
+        local: &mut Option<GifFrameEncoder>,
+        pixmap: &Pixmap,
+        keep_pixels: bool,
+    ) -> anyhow::Result<AnimFrame> {
+        if local.is_none() {
+            *local = self.encoder.get().cloned();
+        }
+        let gif = local.as_mut().map(|e| e.encode(pixmap)).transpose()?;
+        Ok(AnimFrame {
+            pixmap: (keep_pixels || gif.is_none()).then(|| pixmap.clone()),
+            gif,
+        })
+    }
+
+    /// In the sink: writes the frame to the GIF, and shares the encoder once there is one.
+    pub fn push<W: Write>(&self, gif: &mut GifWriter<W>, frame: &mut AnimFrame) -> anyhow::Result<()> {
+        match (frame.gif.take(), &frame.pixmap) {
+            (Some(encoded), _) => gif.push_encoded(encoded)?,
+            (None, Some(pixmap)) => gif.push(pixmap)?,
+            (None, None) => anyhow::bail!("a GIF frame without its pixels"),
+        }
+        if self.encoder.get().is_none()
+            && let Some(e) = gif.frame_encoder()
+        {
+            let _ = self.encoder.set(e);
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

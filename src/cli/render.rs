@@ -15,7 +15,7 @@ use toonbend::render::{
 use toonbend::{ClipId, Rig, SolveOptions};
 
 use super::common::{BendFlags, bad_input, choose_clip, load_rig};
-use super::frames::{ordered, pool, thread_count};
+use super::frames::{AnimFrame, GifShare, ordered, pool, thread_count};
 use super::output::{
     FrameRange, PendingFile, Size, atomic_write, check_extension, check_out_dir, check_output, create_out_dir,
 };
@@ -381,20 +381,29 @@ impl Job<'_> {
             ),
             None => None,
         };
+        let share = GifShare::default();
+        let (keep_pixels, to_gif) = (apng.is_some(), gif.is_some());
         ordered(
             frames,
             4 * threads,
-            || self.worker(),
-            |w, t| {
+            || Ok((self.worker()?, None)),
+            |(w, local), t| {
                 self.draw(w, t)?;
-                Ok(w.pixmap.clone())
-            },
-            |_, pixmap| {
-                if let Some(apng) = &mut apng {
-                    apng.push(&pixmap).with_context(|| apng_name.clone())?;
+                if to_gif {
+                    share.prepare(local, &w.pixmap, keep_pixels)
+                } else {
+                    Ok(AnimFrame {
+                        pixmap: Some(w.pixmap.clone()),
+                        gif: None,
+                    })
                 }
+            },
+            |_, mut frame| {
                 if let Some(gif) = &mut gif {
-                    gif.push(&pixmap).with_context(|| gif_name.clone())?;
+                    share.push(gif, &mut frame).with_context(|| gif_name.clone())?;
+                }
+                if let (Some(apng), Some(pixmap)) = (&mut apng, &frame.pixmap) {
+                    apng.push(pixmap).with_context(|| apng_name.clone())?;
                 }
                 self.bar.inc(1);
                 Ok(())

@@ -265,19 +265,69 @@ impl<W: Write> GifWriter<W> {
     }
 
     fn write_indexed_frame(&mut self, rgb: &[u8], index: u64) -> Result<(), FigureError> {
-        let GifState::Writing { encoder, mapper } = &mut self.state else {
+        let GifState::Writing { mapper, .. } = &mut self.state else {
             return Err(broken());
         };
         mapper.map_rgb(rgb, &mut self.indices);
+        let lzw = lzw_frame(&self.indices);
+        self.write_lzw(lzw, index)
+    }
+
+    /// Writes a compressed frame as frame `index`. Every frame goes through here, whoever
+    /// compressed it, so the bytes do not depend on where the work was done.
+    fn write_lzw(&mut self, lzw: Vec<u8>, index: u64) -> Result<(), FigureError> {
+        let GifState::Writing { encoder, .. } = &mut self.state else {
+            return Err(broken());
+        };
         let delay = u16::try_from(self.delays.delay(index)).unwrap_or(u16::MAX);
         let frame = gif::Frame {
             delay,
             width: self.width,
             height: self.height,
-            buffer: std::borrow::Cow::Borrowed(&self.indices),
+            buffer: std::borrow::Cow::Owned(lzw),
             ..gif::Frame::default()
         };
-        encoder.write_frame(&frame)?;
+        encoder.write_lzw_pre_encoded_frame(&frame)?;
+        Ok(())
+    }
+
+    /// Once the palette is built, an encoder that does a frame's work (compositing, palette
+    /// mapping, compression) away from the writer, on any thread; [`GifWriter::push_encoded`]
+    /// then writes its result. `None` while the first frames are still held for the palette.
+    #[must_use]
+    pub fn frame_encoder(&self) -> Option<GifFrameEncoder> {
+        match &self.state {
+            GifState::Writing { mapper, .. } => Some(GifFrameEncoder {
+                mapper: mapper.as_ref().clone(),
+                matte: self.options.matte,
+                width: self.width,
+                height: self.height,
+                rgb: Vec::new(),
+                indices: Vec::new(),
+            }),
+            _ => None,
+        }
+    }
+
+    /// Adds the next frame, encoded by an encoder from [`GifWriter::frame_encoder`] of this
+    /// writer. The file is the same, byte for byte, as if the frame had been pushed.
+    pub fn push_encoded(&mut self, frame: EncodedGifFrame) -> Result<(), FigureError> {
+        if (frame.width, frame.height) != (self.width, self.height) {
+            return Err(FigureError::WrongCellSize {
+                what: format!("encoded GIF frame {}", self.frames),
+                want_w: u32::from(self.width),
+                want_h: u32::from(self.height),
+                found_w: u32::from(frame.width),
+                found_h: u32::from(frame.height),
+            });
+        }
+        if !matches!(self.state, GifState::Writing { .. }) {
+            return Err(FigureError::Io(std::io::Error::other(
+                "an encoded GIF frame came before the palette was built",
+            )));
+        }
+        self.write_lzw(frame.lzw, self.frames)?;
+        self.frames += 1;
         Ok(())
     }
 
@@ -292,6 +342,65 @@ impl<W: Write> GifWriter<W> {
             _ => Err(broken()),
         }
     }
+}
+
+/// The work of one GIF frame once the palette is known, done on any thread: see
+/// [`GifWriter::frame_encoder`].
+#[derive(Clone)]
+pub struct GifFrameEncoder {
+    mapper: PaletteMapper,
+    matte: [u8; 3],
+    width: u16,
+    height: u16,
+    rgb: Vec<u8>,
+    indices: Vec<u8>,
+}
+
+impl std::fmt::Debug for GifFrameEncoder {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("GifFrameEncoder")
+            .field("width", &self.width)
+            .field("height", &self.height)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A frame composited, mapped to the palette and compressed, ready for
+/// [`GifWriter::push_encoded`].
+#[derive(Clone, Debug)]
+pub struct EncodedGifFrame {
+    width: u16,
+    height: u16,
+    lzw: Vec<u8>,
+}
+
+impl GifFrameEncoder {
+    /// Encodes one frame of the writer's size.
+    pub fn encode(&mut self, frame: &Pixmap) -> Result<EncodedGifFrame, FigureError> {
+        super::check_cell(
+            || "a GIF frame".to_string(),
+            frame,
+            u32::from(self.width),
+            u32::from(self.height),
+        )?;
+        composite_rgb(frame, self.matte, &mut self.rgb);
+        self.mapper.map_rgb(&self.rgb, &mut self.indices);
+        Ok(EncodedGifFrame {
+            width: self.width,
+            height: self.height,
+            lzw: lzw_frame(&self.indices),
+        })
+    }
+}
+
+/// Palette indices compressed as a GIF image block (with its minimum code size first).
+fn lzw_frame(indices: &[u8]) -> Vec<u8> {
+    let mut frame = gif::Frame {
+        buffer: std::borrow::Cow::Borrowed(indices),
+        ..gif::Frame::default()
+    };
+    frame.make_lzw_pre_encoded();
+    frame.buffer.into_owned()
 }
 
 fn broken() -> FigureError {

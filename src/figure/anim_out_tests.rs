@@ -239,3 +239,49 @@ fn apng_counts_its_frames() {
     assert!(ApngWriter::new(Vec::new(), 4, 4, 24.0, 0).is_err());
     assert!(ApngWriter::new(Vec::new(), 4, 4, -1.0, 3).is_err());
 }
+
+#[test]
+fn frames_encoded_away_from_the_writer_give_the_bytes_of_pushed_frames() {
+    let (w, h) = (40, 24);
+    let options = GifOptions {
+        sample_frames: 3,
+        ..GifOptions::default()
+    };
+    let mut pushed = GifWriter::new(Vec::new(), w, h, 24.0, options).unwrap();
+    let mut split = GifWriter::new(Vec::new(), w, h, 24.0, options).unwrap();
+    let mut encoder = None;
+    for i in 0..8 {
+        let f = frame(i, w, h);
+        pushed.push(&f).unwrap();
+        match &mut encoder {
+            None => {
+                split.push(&f).unwrap();
+                encoder = split.frame_encoder();
+                assert_eq!(encoder.is_some(), i >= 2, "the palette is built after 3 frames");
+            }
+            Some(e) => split.push_encoded(e.encode(&f).unwrap()).unwrap(),
+        }
+    }
+    assert_eq!(split.frames(), 8);
+    assert_eq!(pushed.finish().unwrap(), split.finish().unwrap());
+}
+
+#[test]
+fn an_encoded_frame_of_another_size_or_before_the_palette_is_refused() {
+    let options = GifOptions {
+        sample_frames: 1,
+        ..GifOptions::default()
+    };
+    let mut small = GifWriter::new(Vec::new(), 8, 8, 24.0, options).unwrap();
+    assert!(small.frame_encoder().is_none());
+    small.push(&frame(0, 8, 8)).unwrap();
+    let mut big = GifWriter::new(Vec::new(), 16, 8, 24.0, options).unwrap();
+    big.push(&frame(0, 16, 8)).unwrap();
+    let encoded = big.frame_encoder().unwrap().encode(&frame(1, 16, 8)).unwrap();
+    assert!(matches!(
+        small.push_encoded(encoded.clone()),
+        Err(FigureError::WrongCellSize { .. })
+    ));
+    let mut waiting = GifWriter::new(Vec::new(), 16, 8, 24.0, GifOptions::default()).unwrap();
+    assert!(waiting.push_encoded(encoded).is_err());
+}

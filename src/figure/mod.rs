@@ -15,7 +15,7 @@ pub mod sheet;
 pub mod side_by_side;
 pub mod text;
 
-pub use anim_out::{ApngWriter, FrameDelays, GifOptions, GifWriter};
+pub use anim_out::{ApngWriter, EncodedGifFrame, FrameDelays, GifFrameEncoder, GifOptions, GifWriter};
 pub use curves::{CurvePlot, CurveSeries, plot_curves_png, plot_curves_rgb};
 pub use encode::{encode_png, encode_png_rgb};
 pub use palette::{Palette, PaletteBuilder, PaletteMapper};

@@ -106,6 +106,11 @@ impl SideBySide {
         for (side, (cell, name)) in [(left, "left"), (right, "right")].into_iter().enumerate() {
             check_cell(|| format!("the {name} frame"), cell, self.cell_w, self.cell_h)?;
             let (x, y) = self.cell_origin(side as u32);
+            if cell.pixels().iter().all(|p| p.alpha() == 255) {
+                // Over an opaque cell, source-over is a copy: row by row, without the pipeline.
+                copy_rows(out, cell, x, y);
+                continue;
+            }
             out.draw_pixmap(
                 x as i32,
                 y as i32,
@@ -116,6 +121,18 @@ impl SideBySide {
             );
         }
         Ok(())
+    }
+}
+
+/// Copies `cell` into `out` with its top-left corner at `(x, y)`; the cell fits (checked by
+/// the layout).
+fn copy_rows(out: &mut Pixmap, cell: &Pixmap, x: u32, y: u32) {
+    let (row, stride) = (cell.width() as usize * 4, out.width() as usize * 4);
+    let start = y as usize * stride + x as usize * 4;
+    let dst = out.data_mut();
+    for (i, src) in cell.data().chunks_exact(row).enumerate() {
+        let at = start + i * stride;
+        dst[at..at + row].copy_from_slice(src);
     }
 }
 
@@ -133,6 +150,31 @@ mod tests {
     fn rgb(p: &Pixmap, x: u32, y: u32) -> [u8; 3] {
         let c = p.pixel(x, y).unwrap();
         [c.red(), c.green(), c.blue()]
+    }
+
+    #[test]
+    fn opaque_cells_are_copied_as_the_pipeline_would_draw_them_and_translucent_ones_blended() {
+        let sbs = SideBySide::new(37, 21).unwrap();
+        let mut left = flat(37, 21, Color::from_rgba8(10, 20, 30, 255));
+        for (i, p) in left.pixels_mut().iter_mut().enumerate() {
+            let v = (i * 7 % 256) as u8;
+            *p = tiny_skia::PremultipliedColorU8::from_rgba(v, 255 - v, v / 3, 255).unwrap();
+        }
+        let right = flat(37, 21, Color::from_rgba8(200, 0, 0, 128));
+        let out = sbs.compose(&left, &right).unwrap();
+        let mut want = sbs.template.clone();
+        for (side, cell) in [&left, &right].into_iter().enumerate() {
+            let (x, y) = sbs.cell_origin(side as u32);
+            want.draw_pixmap(
+                x as i32,
+                y as i32,
+                cell.as_ref(),
+                &PixmapPaint::default(),
+                Transform::identity(),
+                None,
+            );
+        }
+        assert_eq!(out.data(), want.data());
     }
 
     #[test]

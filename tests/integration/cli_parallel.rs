@@ -183,6 +183,27 @@ fn apng_and_gif_hold_every_frame_in_order_and_the_apng_the_exact_pixels() {
         count += 1;
     }
     assert_eq!(count, 24);
+
+    // The GIF's frames are encoded by whichever thread drew them: the bytes do not change.
+    let (gif1, apng1) = (dir.join("one.gif"), dir.join("one.png"));
+    let (rig, g, a) = (leg(), s(&gif1), s(&apng1));
+    ok(&[
+        "render",
+        &rig,
+        "--clip",
+        "swing",
+        "--size",
+        "48x48",
+        "-q",
+        "--threads",
+        "1",
+        "--gif",
+        &g,
+        "--apng",
+        &a,
+    ]);
+    assert_eq!(std::fs::read(&gif1).unwrap(), std::fs::read(&gif).unwrap());
+    assert_eq!(std::fs::read(&apng1).unwrap(), std::fs::read(&apng).unwrap());
 }
 
 #[test]
