@@ -6,7 +6,7 @@
 //! below name its steps. Angles are radians; see the crate docs for the sign conventions.
 
 use glam::Vec2;
-use std::f32::consts::{FRAC_PI_4, PI, TAU};
+use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 /// Below `STILL_EPSILON * L` of motion in one frame a bone counts as still (spec step 2).
 pub const STILL_EPSILON: f32 = 1e-9;
@@ -285,6 +285,37 @@ pub fn interpolate(theta: f32, skew: f32, curve: Curve) -> (f32, f32) {
     (gamma, sign * magnitude)
 }
 
+/// `atan2(y, x)` in (-pi, pi], within 3e-7 radians (an f32 step near pi is 2.4e-7) of the
+/// true angle: the solve's one
+/// arctangent, here because the library's costs a third of the solve. Cephes' `atanf`
+/// polynomial on `[0, 1]` (relative error under 2e-7), reduced by octant; a non-finite input or
+/// the origin goes to the library.
+fn atan2(y: f32, x: f32) -> f32 {
+    let (ax, ay) = (x.abs(), y.abs());
+    if !(ax.is_finite() && ay.is_finite()) || (ax == 0.0 && ay == 0.0) {
+        return y.atan2(x);
+    }
+    // The angle from the nearer axis, t = tan of it in [0, 1].
+    let steep = ay > ax;
+    let t = if steep { ax / ay } else { ay / ax };
+    // Cephes: above tan(pi/8), atan(t) = pi/4 + atan((t - 1) / (t + 1)).
+    let (base, u) = if t > 0.414_213_57 {
+        (FRAC_PI_4, (t - 1.0) / (t + 1.0))
+    } else {
+        (0.0, t)
+    };
+    let z = u * u;
+    let poly = ((8.053_744_5e-2 * z - 1.387_768_6e-1) * z + 1.997_771_1e-1) * z - 3.333_295e-1;
+    let mut angle = base + (poly * z * u + u);
+    if steep {
+        angle = FRAC_PI_2 - angle;
+    }
+    if x < 0.0 {
+        angle = PI - angle;
+    }
+    if y < 0.0 { -angle } else { angle }
+}
+
 /// Solves one bone on one frame: the spec's steps 1 to 9.
 ///
 /// `motion.j1 != motion.j2` is required (a zero-length bone is rejected when a rig loads);
@@ -309,7 +340,7 @@ pub fn solve(motion: &BoneMotion, params: &BendParams) -> BendSolution {
     // 3. Direction of motion, measured from the bone toward its front.
     let b = delta / moved;
     // atan2 gives (-pi, pi]: into [0, 2 pi) as `rem_euclid(TAU)` would, without its division.
-    let theta = b.dot(n).atan2(b.dot(a));
+    let theta = atan2(b.dot(n), b.dot(a));
     let theta = if theta < 0.0 { theta + TAU } else { theta };
     // The sum can round up to exactly TAU for tiny negative angles.
     let theta = if theta >= TAU { 0.0 } else { theta };
@@ -548,6 +579,29 @@ impl BoneArc {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_solve_arctangent_is_within_its_bound_all_round() {
+        let mut worst = 0.0f64;
+        for i in 0..20_000 {
+            let a = -std::f64::consts::PI + std::f64::consts::TAU * f64::from(i) / 20_000.0;
+            for r in [1e-6f64, 0.3, 1.0, 7.0, 1e6] {
+                let (y, x) = ((a.sin() * r) as f32, (a.cos() * r) as f32);
+                let want = f64::from(y).atan2(f64::from(x));
+                let got = f64::from(super::atan2(y, x));
+                // The same angle; +pi and -pi are one direction.
+                let gap = (got - want).abs();
+                let gap = gap.min((gap - std::f64::consts::TAU).abs());
+                worst = worst.max(gap);
+            }
+        }
+        // Near pi one f32 step is 2.4e-7: this is a step and a bit.
+        assert!(worst < 3e-7, "worst error {worst}");
+        for (y, x) in [(0.0f32, 1.0f32), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0), (0.0, 0.0)] {
+            assert!((super::atan2(y, x) - y.atan2(x)).abs() < 1e-6, "({y}, {x})");
+        }
+        assert!(super::atan2(f32::NAN, 1.0).is_nan());
+    }
+
     use super::*;
 
     fn params() -> BendParams {
