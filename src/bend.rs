@@ -6,7 +6,7 @@
 //! below name its steps. Angles are radians; see the crate docs for the sign conventions.
 
 use glam::Vec2;
-use std::f32::consts::{FRAC_PI_4, PI, TAU};
+use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 /// Below `STILL_EPSILON * L` of motion in one frame a bone counts as still (spec step 2).
 pub const STILL_EPSILON: f32 = 1e-9;
@@ -150,7 +150,9 @@ impl Curve {
     #[must_use]
     pub fn magnitude(self, gamma: f32) -> f32 {
         match self {
-            Curve::Paper => (1.0 - (4.0 * gamma).cos()) / 2.0,
+            // (1 - cos 4 gamma) / 2, written as the square it equals: one sine, which the solve
+            // shares with its sign rule, and no cancellation near the zeros.
+            Curve::Paper => (2.0 * gamma).sin().powi(2),
             Curve::Sin2 => (2.0 * gamma).sin().abs(),
             Curve::Smoothstep => {
                 let x = half_lobe(gamma);
@@ -255,7 +257,13 @@ pub fn child_skew(a: Vec2, j2: Vec2, j3: Vec2, alpha: f32, child_bias: f32) -> (
 /// `gamma` and the signed `raw` value for a motion direction `theta` and a skew (steps 5-7).
 #[must_use]
 pub fn interpolate(theta: f32, skew: f32, curve: Curve) -> (f32, f32) {
-    let t = theta.rem_euclid(PI);
+    // theta mod pi. For the solve's theta, in [0, 2 pi), the remainder is one exact subtraction
+    // (what `rem_euclid` gives, without its division).
+    let t = if (0.0..TAU).contains(&theta) {
+        if theta >= PI { theta - PI } else { theta }
+    } else {
+        theta.rem_euclid(PI)
+    };
     let gamma = if FRAC_PI_4 < t && t < 3.0 * FRAC_PI_4 {
         theta + skew
     } else {
@@ -269,7 +277,43 @@ pub fn interpolate(theta: f32, skew: f32, curve: Curve) -> (f32, f32) {
     } else {
         0.0
     };
-    (gamma, sign * curve.magnitude(gamma))
+    let magnitude = match curve {
+        // Curve::magnitude's own formula, on the sine already taken.
+        Curve::Paper => s.powi(2),
+        _ => curve.magnitude(gamma),
+    };
+    (gamma, sign * magnitude)
+}
+
+/// `atan2(y, x)` in (-pi, pi], within 3e-7 radians (an f32 step near pi is 2.4e-7) of the
+/// true angle: the solve's one
+/// arctangent, here because the library's costs a third of the solve. Cephes' `atanf`
+/// polynomial on `[0, 1]` (relative error under 2e-7), reduced by octant; a non-finite input or
+/// the origin goes to the library.
+fn atan2(y: f32, x: f32) -> f32 {
+    let (ax, ay) = (x.abs(), y.abs());
+    if !(ax.is_finite() && ay.is_finite()) || (ax == 0.0 && ay == 0.0) {
+        return y.atan2(x);
+    }
+    // The angle from the nearer axis, t = tan of it in [0, 1].
+    let steep = ay > ax;
+    let t = if steep { ax / ay } else { ay / ax };
+    // Cephes: above tan(pi/8), atan(t) = pi/4 + atan((t - 1) / (t + 1)).
+    let (base, u) = if t > 0.414_213_57 {
+        (FRAC_PI_4, (t - 1.0) / (t + 1.0))
+    } else {
+        (0.0, t)
+    };
+    let z = u * u;
+    let poly = ((8.053_744_5e-2 * z - 1.387_768_6e-1) * z + 1.997_771_1e-1) * z - 3.333_295e-1;
+    let mut angle = base + (poly * z * u + u);
+    if steep {
+        angle = FRAC_PI_2 - angle;
+    }
+    if x < 0.0 {
+        angle = PI - angle;
+    }
+    if y < 0.0 { -angle } else { angle }
 }
 
 /// Solves one bone on one frame: the spec's steps 1 to 9.
@@ -295,8 +339,10 @@ pub fn solve(motion: &BoneMotion, params: &BendParams) -> BendSolution {
     let speed = moved * params.fps;
     // 3. Direction of motion, measured from the bone toward its front.
     let b = delta / moved;
-    let theta = b.dot(n).atan2(b.dot(a)).rem_euclid(TAU);
-    // rem_euclid can round up to exactly TAU for tiny negative angles.
+    // atan2 gives (-pi, pi]: into [0, 2 pi) as `rem_euclid(TAU)` would, without its division.
+    let theta = atan2(b.dot(n), b.dot(a));
+    let theta = if theta < 0.0 { theta + TAU } else { theta };
+    // The sum can round up to exactly TAU for tiny negative angles.
     let theta = if theta >= TAU { 0.0 } else { theta };
     // 4. Child influence.
     let (phi, skew) = match motion.j3 {
@@ -533,6 +579,29 @@ impl BoneArc {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_solve_arctangent_is_within_its_bound_all_round() {
+        let mut worst = 0.0f64;
+        for i in 0..20_000 {
+            let a = -std::f64::consts::PI + std::f64::consts::TAU * f64::from(i) / 20_000.0;
+            for r in [1e-6f64, 0.3, 1.0, 7.0, 1e6] {
+                let (y, x) = ((a.sin() * r) as f32, (a.cos() * r) as f32);
+                let want = f64::from(y).atan2(f64::from(x));
+                let got = f64::from(super::atan2(y, x));
+                // The same angle; +pi and -pi are one direction.
+                let gap = (got - want).abs();
+                let gap = gap.min((gap - std::f64::consts::TAU).abs());
+                worst = worst.max(gap);
+            }
+        }
+        // Near pi one f32 step is 2.4e-7: this is a step and a bit.
+        assert!(worst < 3e-7, "worst error {worst}");
+        for (y, x) in [(0.0f32, 1.0f32), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0), (0.0, 0.0)] {
+            assert!((super::atan2(y, x) - y.atan2(x)).abs() < 1e-6, "({y}, {x})");
+        }
+        assert!(super::atan2(f32::NAN, 1.0).is_nan());
+    }
+
     use super::*;
 
     fn params() -> BendParams {

@@ -1,10 +1,12 @@
 //! Subcommands of the `toonbend` binary, one module each, and what they share.
 
+mod bench;
 mod beyond;
 mod common;
 mod curves;
 mod export;
 mod figures;
+mod frames;
 mod import_bvh;
 mod inspect;
 
@@ -60,6 +62,8 @@ enum Command {
     Still(render::StillArgs),
     /// Export a clip's bent frames as SVG documents or JSON geometry: DIR/frame_0000.svg, ...
     Export(export::ExportArgs),
+    /// Time the whole pipeline (sample, bend, deform, rasterize, PNG-encode into memory).
+    Bench(bench::BenchArgs),
 }
 
 /// Runs the parsed command line.
@@ -80,5 +84,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Render(a) => render::render(&a),
         Command::Still(a) => render::still(&a),
         Command::Export(a) => export::export(&a),
+        Command::Bench(a) => bench::bench(&a),
     }
 }

@@ -23,6 +23,8 @@ mod cli_figures;
 #[cfg(feature = "cli")]
 mod cli_import_bvh;
 #[cfg(feature = "cli")]
+#[cfg(feature = "cli")]
+mod cli_parallel;
 mod cli_render;
 #[cfg(feature = "cli")]
 mod curves_cli;

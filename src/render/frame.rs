@@ -1,0 +1,330 @@
+//! One frame at a time with reused storage, stage by stage: what a render keeps per thread so
+//! that no frame allocates once the first is drawn, and what a benchmark times.
+//!
+//! The stages, in order: [`ClipRenderer::sample_into`] (the pose),
+//! [`ClipRenderer::bend_into`] (each bone's deformer from the solved bends),
+//! [`ClipRenderer::deform_into`] (the art bent and flattened) and [`ClipRenderer::paint`]
+//! (pixels). [`ClipRenderer::render_with`] runs all four.
+
+use tiny_skia::{Color, Pixmap, PixmapMut};
+
+use super::clip::{ClipRenderer, RenderError};
+use super::encode::{PngCompression, encode_png_into};
+use super::stage;
+use crate::anim::{self, Pose};
+use crate::geom::DeformedFrame;
+use crate::solve::BoneDeform;
+
+/// The storage of one frame's pose, deformers and bent art, reused from frame to frame.
+///
+/// Keep one per thread. What it holds belongs to the last frame sampled into it.
+#[derive(Clone, Debug, Default)]
+pub struct FrameScratch {
+    frame: Option<usize>,
+    pose: Pose,
+    deformers: Vec<BoneDeform>,
+    art: DeformedFrame,
+}
+
+impl FrameScratch {
+    /// The frame last sampled into it.
+    #[must_use]
+    pub fn frame(&self) -> Option<usize> {
+        self.frame
+    }
+
+    /// Its pose: every bone in world space.
+    #[must_use]
+    pub fn pose(&self) -> &Pose {
+        &self.pose
+    }
+
+    /// Its deformers, indexed by bone (after [`ClipRenderer::bend_into`]).
+    #[must_use]
+    pub fn deformers(&self) -> &[BoneDeform] {
+        &self.deformers
+    }
+
+    /// Its bent art (after [`ClipRenderer::deform_into`]).
+    #[must_use]
+    pub fn art(&self) -> &DeformedFrame {
+        &self.art
+    }
+
+    pub(super) fn into_parts(self) -> (Pose, Vec<BoneDeform>, DeformedFrame) {
+        (self.pose, self.deformers, self.art)
+    }
+
+    fn sampled(&self) -> usize {
+        self.frame
+            .expect("ClipRenderer::sample_into comes before the other stages")
+    }
+}
+
+/// What one thread keeps from frame to frame to render and encode: the renderer's scratch, a
+/// pixmap, and the encoder's buffers. After the first frame nothing is allocated.
+#[derive(Debug)]
+pub struct FrameWorker {
+    /// Pose, deformers and bent art.
+    pub scratch: FrameScratch,
+    /// The canvas.
+    pub pixmap: Pixmap,
+    /// The pixels converted for the encoder.
+    pub pixels: Vec<u8>,
+    /// The last encoded frame's PNG bytes.
+    pub png: Vec<u8>,
+}
+
+impl FrameWorker {
+    /// A worker for `renderer`'s canvas size.
+    ///
+    /// # Errors
+    /// [`RenderError::BadSize`] when the pixmap cannot be allocated.
+    pub fn new(renderer: &ClipRenderer<'_>) -> Result<FrameWorker, RenderError> {
+        let (width, height) = (renderer.settings().width, renderer.settings().height);
+        Ok(FrameWorker {
+            scratch: FrameScratch::default(),
+            pixmap: Pixmap::new(width, height).ok_or(RenderError::BadSize {
+                width,
+                height,
+                why: "tiny-skia cannot allocate it",
+            })?,
+            pixels: Vec::new(),
+            png: Vec::new(),
+        })
+    }
+
+    /// Draws `frame` into [`FrameWorker::pixmap`].
+    ///
+    /// # Errors
+    /// As [`ClipRenderer::render_with`].
+    pub fn render(&mut self, renderer: &ClipRenderer<'_>, frame: usize) -> Result<&Pixmap, RenderError> {
+        renderer.render_with(frame, &mut self.scratch, &mut self.pixmap.as_mut())?;
+        Ok(&self.pixmap)
+    }
+
+    /// Encodes the pixmap as PNG into [`FrameWorker::png`].
+    ///
+    /// # Errors
+    /// As [`encode_png_into`].
+    pub fn encode(&mut self, compression: PngCompression) -> Result<&[u8], RenderError> {
+        encode_png_into(&self.pixmap, compression, &mut self.pixels, &mut self.png)?;
+        Ok(&self.png)
+    }
+}
+
+impl ClipRenderer<'_> {
+    /// Whether the clip loops: then frames past its end are drawn too, as its later cycles
+    /// (frame `frames()` is the second cycle's first), up to
+    /// [`MAX_LOOPED_FRAME`](super::clip::MAX_LOOPED_FRAME). A later cycle has the first
+    /// cycle's bends, and its pose travels on as [`anim::sample`] carries it.
+    #[must_use]
+    pub fn loops(&self) -> bool {
+        self.rig.clip(self.clip).looping()
+    }
+
+    /// Stage 1: samples the pose of `frame` into `scratch`.
+    ///
+    /// # Errors
+    /// [`RenderError::FrameOutOfRange`] for a frame past the end of a clip that does not loop.
+    pub fn sample_into(&self, frame: usize, scratch: &mut FrameScratch) -> Result<(), RenderError> {
+        self.check_frame(frame)?;
+        scratch.frame = Some(frame);
+        anim::sample_into(self.rig, Some(self.clip), frame as f32, &mut scratch.pose);
+        Ok(())
+    }
+
+    /// Stage 2: each bone's deformer, from the solved bends of the sampled frame.
+    ///
+    /// # Panics
+    /// If nothing was sampled into `scratch`.
+    pub fn bend_into(&self, scratch: &mut FrameScratch) {
+        let in_cycle = scratch.sampled() % self.frames();
+        self.bends
+            .deformers_into(self.rig, &scratch.pose, in_cycle, &mut scratch.deformers);
+    }
+
+    /// Stage 3: the art bent on the deformers and flattened to the settings' tolerance.
+    ///
+    /// # Panics
+    /// If `scratch` has no deformers ([`ClipRenderer::bend_into`] first).
+    pub fn deform_into(&self, scratch: &mut FrameScratch) {
+        let tolerance = self.settings.tolerance_px / self.scale();
+        self.prepared
+            .deform_into(&scratch.deformers, tolerance, &mut scratch.art);
+    }
+
+    /// Stage 4: paints the prepared frame into a pixmap of the settings' size: background,
+    /// ground, shadows, then the character.
+    ///
+    /// # Errors
+    /// [`RenderError::SizeMismatch`].
+    ///
+    /// # Panics
+    /// If nothing was sampled into `scratch`.
+    pub fn paint(&self, scratch: &FrameScratch, pixmap: &mut PixmapMut<'_>) -> Result<(), RenderError> {
+        let (w, h) = (self.settings.width, self.settings.height);
+        if pixmap.width() != w || pixmap.height() != h {
+            return Err(RenderError::SizeMismatch {
+                width: w,
+                height: h,
+                found_width: pixmap.width(),
+                found_height: pixmap.height(),
+            });
+        }
+        let bg = self.settings.background;
+        pixmap.fill(Color::from_rgba8(bg.r, bg.g, bg.b, bg.a));
+        let transform = self.transform(scratch.sampled());
+        if let Some(colour) = self.settings.ground {
+            stage::draw_ground(&self.stage, colour, transform, pixmap);
+        }
+        if self.settings.shadows {
+            stage::draw_shadows(&self.stage, &scratch.art, &scratch.pose, transform, pixmap);
+        }
+        match &self.settings.overlays.motion_lines {
+            None => super::draw_frame(&scratch.art, transform, pixmap),
+            Some(lines) => {
+                let lines = crate::geom::speed_lines(
+                    self.rig,
+                    self.clip,
+                    scratch.sampled(),
+                    self.stage.height,
+                    lines,
+                );
+                super::overlay::draw_with_speed_lines(self.rig, &scratch.art, &lines, transform, pixmap);
+            }
+        }
+        if self.settings.overlays.line_of_action {
+            let width = self.stage.height / 45.0;
+            super::overlay::draw_line_of_action(self.rig, &scratch.pose, width, transform, pixmap);
+        }
+        Ok(())
+    }
+
+    /// Stages 1 to 3: the pose, deformers and bent art of `frame` in `scratch`.
+    ///
+    /// # Errors
+    /// [`RenderError::FrameOutOfRange`].
+    pub fn prepare(&self, frame: usize, scratch: &mut FrameScratch) -> Result<(), RenderError> {
+        self.sample_into(frame, scratch)?;
+        self.bend_into(scratch);
+        self.deform_into(scratch);
+        Ok(())
+    }
+
+    /// Draws `frame` into `pixmap` reusing `scratch`: every stage. The pixels are the same
+    /// whatever the scratch held before.
+    ///
+    /// # Errors
+    /// [`RenderError::FrameOutOfRange`] or [`RenderError::SizeMismatch`].
+    pub fn render_with(
+        &self,
+        frame: usize,
+        scratch: &mut FrameScratch,
+        pixmap: &mut PixmapMut<'_>,
+    ) -> Result<(), RenderError> {
+        let (w, h) = (self.settings.width, self.settings.height);
+        if pixmap.width() != w || pixmap.height() != h {
+            return Err(RenderError::SizeMismatch {
+                width: w,
+                height: h,
+                found_width: pixmap.width(),
+                found_height: pixmap.height(),
+            });
+        }
+        self.prepare(frame, scratch)?;
+        self.paint(scratch, pixmap)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::{RenderSettings, encode_png};
+    use crate::solve::SolveOptions;
+
+    fn walker() -> crate::Rig {
+        crate::Rig::from_json(include_str!("../../examples/walk_cycle/walker.json")).unwrap()
+    }
+
+    #[test]
+    fn a_reused_worker_draws_the_pixels_of_a_fresh_render() {
+        let rig = walker();
+        let clip = rig.clip_id("walk").unwrap();
+        let settings = RenderSettings {
+            width: 80,
+            height: 96,
+            ..RenderSettings::default()
+        };
+        let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).unwrap();
+        let mut w = FrameWorker::new(&r).unwrap();
+        // Out of order, so that every frame follows one with other art in the buffers.
+        for t in [17, 3, 27, 0, 9, 3] {
+            let fresh = r.frame_pixmap(t).unwrap();
+            assert_eq!(w.render(&r, t).unwrap().data(), fresh.data(), "frame {t}");
+            let png = w.encode(crate::render::PngCompression::Fast).unwrap().to_vec();
+            assert_eq!(
+                png,
+                encode_png(&fresh, crate::render::PngCompression::Fast).unwrap()
+            );
+        }
+    }
+
+    #[test]
+    fn a_later_cycle_puts_the_character_on_the_pixels_of_the_first() {
+        let rig = walker();
+        let clip = rig.clip_id("walk").unwrap();
+        let settings = RenderSettings {
+            width: 96,
+            height: 96,
+            ground: None,
+            shadows: false,
+            ..RenderSettings::default()
+        };
+        let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).unwrap();
+        assert!(r.loops() && r.follows(), "the walk travels and is followed");
+        let n = r.frames();
+        let (mut a, mut b) = (FrameScratch::default(), FrameScratch::default());
+        for t in [0, 5, n - 1] {
+            let first = r.frame_pixmap(t).unwrap();
+            let third = r.frame_pixmap(t + 2 * n).unwrap();
+            // The character travelled two cycles on and the camera with it.
+            r.prepare(t, &mut a).unwrap();
+            r.prepare(t + 2 * n, &mut b).unwrap();
+            let moved = b.pose().bones[0].start.x - a.pose().bones[0].start.x;
+            assert!(moved > 1.0, "frame {t}: the root moved {moved}");
+            let off = first
+                .data()
+                .iter()
+                .zip(third.data())
+                .filter(|(x, y)| x.abs_diff(**y) > 2)
+                .count();
+            assert!(off <= 4, "frame {t}: {off} channels differ");
+        }
+        // The bends of a later cycle are the first cycle's.
+        r.bend_into(&mut b);
+        r.prepare(n - 1, &mut a).unwrap();
+        let bent = |s: &FrameScratch| s.deformers().iter().map(|d| d.arc.bend()).collect::<Vec<_>>();
+        assert_eq!(bent(&a), bent(&b));
+    }
+
+    #[test]
+    fn a_clip_that_does_not_loop_ends_at_its_last_frame() {
+        let rig = walker();
+        let clip = rig.clip_id("throw").unwrap();
+        let r = ClipRenderer::new(
+            &rig,
+            clip,
+            &SolveOptions::default(),
+            &RenderSettings::cell(32, 32),
+        )
+        .unwrap();
+        assert!(!r.loops());
+        let n = r.frames();
+        assert!(r.frame_pixmap(n - 1).is_ok());
+        assert!(matches!(
+            r.sample_into(n, &mut FrameScratch::default()),
+            Err(RenderError::FrameOutOfRange { frame, frames }) if frame == n && frames == n
+        ));
+    }
+}
