@@ -25,6 +25,7 @@ mod cli_import_bvh;
 #[cfg(feature = "cli")]
 #[cfg(feature = "cli")]
 mod cli_parallel;
+#[cfg(feature = "cli")]
 mod cli_render;
 #[cfg(feature = "cli")]
 mod curves_cli;
