@@ -204,8 +204,11 @@ impl FrameSolver {
     /// lower bone's bend, so its parent reports that same bend rather than its own series'.
     pub(crate) fn share_pair_bends(&self, cells: &mut [BoneFrame]) {
         for (k, setup) in self.setups.iter().enumerate() {
+            // Only where the parent holds this pair's cell: in a chain of hinges a parent may
+            // hold its own parent's pair instead.
             if let Some((_, _, Some(pk))) = setup.hinge
                 && cells[k].hyperextended
+                && cells[pk].solution == cells[k].solution
             {
                 cells[pk].bend = cells[k].bend;
             }

@@ -2,16 +2,8 @@
 //! nothing else.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-use crate::support::root;
-
-fn toonbend(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toonbend"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use crate::support::{root, toonbend};
 
 fn scratch(name: &str) -> PathBuf {
     let dir = root().join("target/cli-tests").join(name);

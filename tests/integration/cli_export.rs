@@ -5,18 +5,10 @@
 #![cfg(feature = "cli")]
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use toonbend::export::GeometryFile;
 
-use crate::support::root;
-
-fn toonbend(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toonbend"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use crate::support::{root, toonbend};
 
 /// A fresh directory under the target dir for one test (not created: export creates it).
 fn scratch(name: &str) -> PathBuf {

@@ -1,16 +1,9 @@
 //! `render` on several threads, over ranges and cycles, into animations; and `bench`.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-use crate::support::root;
-
-fn toonbend(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toonbend"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use crate::support::{root, toonbend};
 
 fn ok(args: &[&str]) -> Output {
     let o = toonbend(args);
