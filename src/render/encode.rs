@@ -69,7 +69,8 @@ pub fn encode_png_into(
 /// The pixmap as `r, g, b, ...` into `out`, and whether every pixel is opaque (when one is
 /// not, `out` is left unfinished). Premultiplied and straight colour agree where alpha is 255.
 fn straight_rgb(pixmap: &Pixmap, out: &mut Vec<u8>) -> bool {
-    out.clear();
+    // Every byte is written below: a buffer of the right length from the last frame is reused
+    // without being cleared.
     out.resize(pixmap.pixels().len() * 3, 0);
     let row = pixmap.width() as usize * 4;
     // Row by row, so that a translucent frame stops early.
@@ -85,22 +86,29 @@ fn straight_rgb(pixmap: &Pixmap, out: &mut Vec<u8>) -> bool {
     true
 }
 
-/// One row of RGBA as RGB; whether every alpha in it is 255. Four pixels (16 bytes in, 12 out)
-/// at a time as words: this runs over every pixel of every frame.
+/// One row of RGBA as RGB; whether every alpha in it is 255. Eight pixels (32 bytes in, 24
+/// out) at a time as 64-bit words, two pixels to a word: this runs over every pixel of every
+/// frame.
 fn rgb_row(src: &[u8], dst: &mut [u8]) -> bool {
-    let (quads, rest) = src.as_chunks::<16>();
-    let (out_quads, out_rest) = dst.as_chunks_mut::<12>();
-    let mut all = u32::MAX;
-    for (q, o) in quads.iter().zip(out_quads) {
-        let word = |i: usize| u32::from_le_bytes([q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]]);
-        let (p0, p1, p2, p3) = (word(0), word(1), word(2), word(3));
-        all &= p0 & p1 & p2 & p3;
-        // r0 g0 b0 r1 | g1 b1 r2 g2 | b2 r3 g3 b3
-        o[0..4].copy_from_slice(&((p0 & 0x00ff_ffff) | (p1 << 24)).to_le_bytes());
-        o[4..8].copy_from_slice(&(((p1 >> 8) & 0xffff) | (p2 << 16)).to_le_bytes());
-        o[8..12].copy_from_slice(&(((p2 >> 16) & 0xff) | (p3 << 8)).to_le_bytes());
+    let (blocks, rest) = src.as_chunks::<32>();
+    let (out_blocks, out_rest) = dst.as_chunks_mut::<24>();
+    let mut all = u64::MAX;
+    for (q, o) in blocks.iter().zip(out_blocks) {
+        let word = |i: usize| {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(&q[8 * i..8 * i + 8]);
+            u64::from_le_bytes(b)
+        };
+        let w = [word(0), word(1), word(2), word(3)];
+        all &= w[0] & w[1] & w[2] & w[3];
+        // Each word r g b a r g b a to its six colour bytes, low first.
+        let p = w.map(|x| (x & 0x00ff_ffff) | ((x >> 8) & 0xffff_ff00_0000));
+        o[0..8].copy_from_slice(&(p[0] | (p[1] << 48)).to_le_bytes());
+        o[8..16].copy_from_slice(&((p[1] >> 16) | (p[2] << 32)).to_le_bytes());
+        o[16..24].copy_from_slice(&((p[2] >> 32) | (p[3] << 16)).to_le_bytes());
     }
-    let mut alpha = (all >> 24) as u8;
+    // Both pixels' alpha of every word.
+    let mut alpha = ((all >> 24) & (all >> 56)) as u8;
     for (s, d) in rest.chunks_exact(4).zip(out_rest.chunks_exact_mut(3)) {
         d.copy_from_slice(&s[..3]);
         alpha &= s[3];
@@ -175,9 +183,9 @@ mod tests {
     }
 
     #[test]
-    fn rows_convert_in_fours_and_in_the_rest_alike() {
-        // Widths with 0 to 3 pixels left over after the groups of four.
-        for width in [1u32, 4, 5, 6, 7, 9] {
+    fn rows_convert_in_eights_and_in_the_rest_alike() {
+        // Widths with none and some pixels left over after the groups of eight.
+        for width in [1u32, 4, 7, 8, 9, 15, 16, 17, 33] {
             let mut p = Pixmap::new(width, 2).unwrap();
             for (i, px) in p.pixels_mut().iter_mut().enumerate() {
                 let v = (i * 37 % 251) as u8;
