@@ -80,6 +80,7 @@
 //! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends).
 //! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), and `figure`
 //!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output).
+//!   `bench` holds what `toonbend bench` and the Criterion benches time.
 //!
 //! ## Features
 //! - `render` (default): stroke geometry, rasterizing, PNG/GIF encoding, figures.
