@@ -80,7 +80,7 @@ pub struct BendTiming {
     pub bones: usize,
     /// Frames solved per pass.
     pub frames: usize,
-    /// Nanoseconds per bone per frame of the paper's math alone ([`bend::solve`](crate::bend::solve):
+    /// Nanoseconds per bone per frame of the paper's math alone ([`bend::solve`]:
     /// steps 1 to 9 with the child skew), on joint motions read off the poses beforehand.
     pub math_ns_per_bone_frame: f64,
     /// Nanoseconds per bone per frame of the frame rule (the math, plus the hinge checks and
