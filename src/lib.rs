@@ -83,6 +83,7 @@
 //! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), and `figure`
 //!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output),
 //!   and `export` (frames as SVG documents that overlay the PNG frames, or as JSON geometry).
+//!   `bench` holds what `toonbend bench` and the Criterion benches time.
 //!
 //! ## Features
 //! - `render` (default): stroke geometry, rasterizing, PNG/GIF encoding, figures.
