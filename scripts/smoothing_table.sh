@@ -8,8 +8,8 @@
 #   scripts/smoothing_table.sh [TOONBEND_BINARY]
 #
 # The binary defaults to target/release/toonbend (build it with `cargo build --release`).
-# The capture is read from $TOONBEND_MOCAP_DIR/cmu_07_01_walk.bvh (default
-# /work/shared/data/mocap).
+# The capture is read from $TOONBEND_MOCAP_DIR/cmu_07_01_walk.bvh (the CMU captures are not
+# in this repository).
 #
 # Cycles: the walker's walk (28 frames) and run (16 frames) loop over one gait cycle each.
 # The capture does not loop: its flips are counted over its frames - 1 steps, which span
@@ -17,7 +17,7 @@
 set -eu
 
 bin=${1:-target/release/toonbend}
-mocap=${TOONBEND_MOCAP_DIR:-/work/shared/data/mocap}
+mocap=${TOONBEND_MOCAP_DIR:?set TOONBEND_MOCAP_DIR to the directory holding cmu_07_01_walk.bvh}
 cycle_s=1.09
 
 tmp=$(mktemp -d)
