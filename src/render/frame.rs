@@ -163,15 +163,7 @@ impl ClipRenderer<'_> {
     /// # Panics
     /// If nothing was sampled into `scratch`.
     pub fn paint(&self, scratch: &FrameScratch, pixmap: &mut PixmapMut<'_>) -> Result<(), RenderError> {
-        let (w, h) = (self.settings.width, self.settings.height);
-        if pixmap.width() != w || pixmap.height() != h {
-            return Err(RenderError::SizeMismatch {
-                width: w,
-                height: h,
-                found_width: pixmap.width(),
-                found_height: pixmap.height(),
-            });
-        }
+        self.check_canvas(pixmap)?;
         let bg = self.settings.background;
         pixmap.fill(Color::from_rgba8(bg.r, bg.g, bg.b, bg.a));
         let transform = self.transform(scratch.sampled());
@@ -223,6 +215,14 @@ impl ClipRenderer<'_> {
         scratch: &mut FrameScratch,
         pixmap: &mut PixmapMut<'_>,
     ) -> Result<(), RenderError> {
+        // Checked before the work of preparing, and again by `paint`, which is public too.
+        self.check_canvas(pixmap)?;
+        self.prepare(frame, scratch)?;
+        self.paint(scratch, pixmap)
+    }
+
+    /// [`RenderError::SizeMismatch`] unless `pixmap` has the settings' size.
+    fn check_canvas(&self, pixmap: &PixmapMut<'_>) -> Result<(), RenderError> {
         let (w, h) = (self.settings.width, self.settings.height);
         if pixmap.width() != w || pixmap.height() != h {
             return Err(RenderError::SizeMismatch {
@@ -232,8 +232,7 @@ impl ClipRenderer<'_> {
                 found_height: pixmap.height(),
             });
         }
-        self.prepare(frame, scratch)?;
-        self.paint(scratch, pixmap)
+        Ok(())
     }
 }
 
