@@ -43,4 +43,4 @@ mod svg;
 pub use json::{
     BoneGeometry, Canvas, FrameGeometry, GEOMETRY_FORMAT, GeometryFile, Run, StrokeGeometry, frame_geometry,
 };
-pub use svg::{frame_svg, write_art_svg};
+pub use svg::{SvgPainter, frame_svg, write_art_svg};

@@ -1,67 +1,137 @@
-//! One frame as an SVG document: the PNG frame's background, ground line, ticks and contact
-//! shadows in canvas pixels, then the character's bent strokes in world units under the
-//! frame's world-to-canvas matrix, painted in the PNG renderer's order with its constructions
-//! (a limb's ink tube filled under its fill tube, joined limbs inked together and then filled
-//! together, shapes filled then inked, lines inked), so the SVG overlays the PNG.
+//! One frame as an SVG document, painted from the frame's [scene](crate::render::Scene) as
+//! the PNG renderer paints it: background, ground line, ticks and contact shadows in canvas
+//! pixels, then the character's bent strokes and overlays in world units under the frame's
+//! world-to-canvas matrix, in the same order and with the same constructions, so the SVG
+//! overlays the PNG.
 
 use std::fmt::Write;
 
-use crate::geom::{DeformedFrame, DeformedStroke, Polylines};
-use crate::render::stage::{self, SHADOW, SHADOW_STOPS};
-use crate::render::{ClipRenderer, RenderError, Transform};
-use crate::rig2d::{Rgba, Rig, StrokeKind};
+use crate::geom::{DeformedFrame, Polylines};
+use crate::render::{
+    ClipRenderer, Fade, FrameScratch, GroundMarks, Painter, Part, PathStyle, RenderError, SHADOW,
+    SHADOW_STOPS, ShadowOval, Transform, paint_scene, paint_strokes,
+};
+use crate::rig2d::{Rgba, Rig};
 
 /// Decimals of canvas coordinates: a 0.005 px rounding at most.
 const PX_DECIMALS: usize = 2;
 
 /// Frame `frame` of `renderer` as an SVG document of the renderer's canvas size, which draws
-/// what [`ClipRenderer::render_into`] paints into a pixmap.
+/// what [`ClipRenderer::render_into`] paints into a pixmap: its [scene](ClipRenderer::scene),
+/// overlays included, through the [`SvgPainter`].
 ///
 /// The character is one group, `<g id="character" transform="matrix(...)">`, whose
 /// coordinates are world (rig) units: the matrix is [`ClipRenderer::transform`]. Every path
-/// in it carries `class` (`ink`, `fill`, `shape` or `line`) and `data-strokes` (the names of
-/// the strokes it draws, separated by `, `).
+/// in it carries `class` (its [`Layer`](crate::render::Layer) name: `ink`, `fill`, `shape`,
+/// `line`, `line-of-action`, or `speed-line`) and, when it draws strokes, `data-strokes` (their
+/// names, separated by `, `).
 ///
 /// # Errors
 /// [`RenderError::FrameOutOfRange`].
 pub fn frame_svg(renderer: &ClipRenderer<'_>, frame: usize) -> Result<String, RenderError> {
-    let (pose, _, art) = renderer.deform(frame)?;
+    let mut scratch = FrameScratch::default();
+    renderer.prepare(frame, &mut scratch)?;
     let rig = renderer.rig();
-    let settings = renderer.settings();
-    let transform = renderer.transform(frame);
-    let (w, h) = (settings.width as f32, settings.height as f32);
-    let plan = renderer.stage();
-    let px = |v: f32| num(v, PX_DECIMALS);
-
-    let mut out = String::with_capacity(4096 + 64 * art.strokes().len());
-    out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let _ = writeln!(
-        out,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"{0}\" height=\"{1}\" \
-         viewBox=\"0 0 {0} {1}\">",
-        settings.width, settings.height
-    );
     let title = format!(
         "{} - clip {} - frame {frame}",
         rig.name().unwrap_or("rig"),
         rig.clip(renderer.clip()).name()
     );
-    let _ = writeln!(out, "<title>{}</title>", escape(&title));
-    let _ = writeln!(
-        out,
-        "<rect id=\"background\" width=\"{}\" height=\"{}\"{}/>",
-        settings.width,
-        settings.height,
-        paint_attrs("fill", settings.background)
-    );
+    let mut painter = SvgPainter::new(rig, &title);
+    paint_scene(&renderer.scene(&scratch), &mut painter);
+    Ok(painter.finish())
+}
 
-    if let Some(colour) = settings.ground {
-        let marks = stage::ground_marks(plan, transform, w, h);
+/// Appends the SVG elements of a frame's bent strokes to `out`, in world units and drawing
+/// order, with `decimals` decimals on every coordinate: one `<path>` per painted layer, as
+/// [`frame_svg`] describes. Wrap them in a group with a transform to place them.
+pub fn write_art_svg(frame: &DeformedFrame, rig: &Rig, decimals: usize, out: &mut String) {
+    let mut painter = SvgPainter::new(rig, "");
+    painter.decimals = decimals;
+    paint_strokes(frame.strokes(), &mut painter);
+    out.push_str(&painter.out);
+}
+
+/// A [`Painter`] that writes an SVG document: the stage in canvas pixels, each group as a
+/// `<g>` with its transform as a `matrix()`, each path as a `<path>` with its layer as its
+/// `class` and its strokes' names in `data-strokes`.
+pub struct SvgPainter<'r> {
+    rig: &'r Rig,
+    title: String,
+    out: String,
+    /// The canvas width in pixels.
+    width: u32,
+    /// Decimals of coordinates in the open group.
+    decimals: usize,
+    /// Whether the shadows' gradient is defined and their group open.
+    shadows_open: bool,
+    shadow_gradient: bool,
+    /// Gradients defined so far, for unique ids.
+    fades: usize,
+}
+
+impl<'r> SvgPainter<'r> {
+    /// A painter for frames of `rig`, titled `title`.
+    #[must_use]
+    pub fn new(rig: &'r Rig, title: &str) -> SvgPainter<'r> {
+        SvgPainter {
+            rig,
+            title: title.to_string(),
+            out: String::with_capacity(4096),
+            width: 0,
+            decimals: PX_DECIMALS,
+            shadows_open: false,
+            shadow_gradient: false,
+            fades: 0,
+        }
+    }
+
+    /// The document.
+    #[must_use]
+    pub fn finish(mut self) -> String {
+        self.close_shadows();
+        self.out.push_str("</svg>\n");
+        self.out
+    }
+
+    fn close_shadows(&mut self) {
+        if self.shadows_open {
+            self.out.push_str("</g>\n");
+            self.shadows_open = false;
+        }
+    }
+
+    fn num(&self, v: f32) -> String {
+        num(v, self.decimals)
+    }
+}
+
+impl Painter for SvgPainter<'_> {
+    fn clear(&mut self, width: u32, height: u32, background: Rgba) {
+        self.width = width;
+        let out = &mut self.out;
+        out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         let _ = writeln!(
             out,
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"{width}\" height=\"{height}\" \
+             viewBox=\"0 0 {width} {height}\">"
+        );
+        let _ = writeln!(out, "<title>{}</title>", escape(&self.title));
+        let _ = writeln!(
+            out,
+            "<rect id=\"background\" width=\"{width}\" height=\"{height}\"{}/>",
+            paint_attrs("fill", background)
+        );
+    }
+
+    fn ground(&mut self, marks: &GroundMarks, colour: Rgba) {
+        self.close_shadows();
+        let px = |v: f32| num(v, PX_DECIMALS);
+        let _ = writeln!(
+            self.out,
             "<rect id=\"ground\" x=\"0\" y=\"{}\" width=\"{}\" height=\"{}\"{}/>",
             px(marks.y - 0.5 * marks.weight),
-            settings.width,
+            self.width,
             px(marks.weight),
             paint_attrs("fill", colour)
         );
@@ -71,7 +141,7 @@ pub fn frame_svg(renderer: &ClipRenderer<'_>, frame: usize) -> Result<String, Re
                 let _ = write!(d, "M{},{} L{},{} ", px(a.x), px(a.y), px(b.x), px(b.y));
             }
             let _ = writeln!(
-                out,
+                self.out,
                 "<path id=\"ticks\" fill=\"none\"{} stroke-width=\"{}\" stroke-linecap=\"round\" d=\"{}\"/>",
                 paint_attrs("stroke", colour),
                 px(marks.weight),
@@ -80,9 +150,9 @@ pub fn frame_svg(renderer: &ClipRenderer<'_>, frame: usize) -> Result<String, Re
         }
     }
 
-    if settings.shadows {
-        let ovals = stage::shadow_ovals(plan, &art, &pose, transform);
-        if !ovals.is_empty() {
+    fn shadow(&mut self, o: &ShadowOval) {
+        let out = &mut self.out;
+        if !self.shadow_gradient {
             let (r, g, b, a) = SHADOW;
             out.push_str("<defs><radialGradient id=\"shadow\" cx=\"0.5\" cy=\"0.5\" r=\"0.5\">");
             for (at, k) in SHADOW_STOPS {
@@ -93,101 +163,93 @@ pub fn frame_svg(renderer: &ClipRenderer<'_>, frame: usize) -> Result<String, Re
                     num(a * k, 4)
                 );
             }
-            out.push_str("</radialGradient></defs>\n<g id=\"shadows\">\n");
-            for o in ovals {
-                let _ = writeln!(
-                    out,
-                    "<ellipse cx=\"{}\" cy=\"{}\" rx=\"{}\" ry=\"{}\" fill=\"url(#shadow)\" fill-opacity=\"{}\"/>",
-                    px(o.cx),
-                    px(o.cy),
-                    px(o.rx),
-                    px(o.ry),
-                    num(o.alpha, 4)
-                );
-            }
-            out.push_str("</g>\n");
+            out.push_str("</radialGradient></defs>\n");
+            self.shadow_gradient = true;
         }
-    }
-
-    let decimals = world_decimals(renderer.scale());
-    let _ = writeln!(out, "<g id=\"character\" transform=\"{}\">", matrix(transform));
-    write_art_svg(&art, rig, decimals, &mut out);
-    out.push_str("</g>\n</svg>\n");
-    Ok(out)
-}
-
-/// Appends the SVG elements of a frame's bent strokes to `out`, in world units and drawing
-/// order, with `decimals` decimals on every coordinate: one `<path>` per painted layer, as
-/// [`frame_svg`] describes. Wrap them in a group with a transform to place them.
-pub fn write_art_svg(frame: &DeformedFrame, rig: &Rig, decimals: usize, out: &mut String) {
-    let strokes = frame.strokes();
-    let name = |s: &DeformedStroke| rig.strokes().get(s.stroke).map_or("", |s| s.name());
-    let mut i = 0;
-    while i < strokes.len() {
-        let len = 1 + strokes[i + 1..].iter().take_while(|s| s.joins_previous).count();
-        let group = &strokes[i..i + len];
-        i += len;
-        let names: Vec<&str> = group.iter().map(name).collect();
-        let names = escape(&names.join(", "));
-        let first = &group[0];
-        let style = &first.style;
-        match first.kind {
-            StrokeKind::Limb => {
-                // Ink under fill, each one path over the whole group: one outline round the union.
-                if let Some(ink) = style.ink {
-                    let d = path_data(group.iter().map(|s| &s.ink_body), decimals);
-                    fill_path(out, "ink", &names, ink, &d);
-                }
-                if let Some(fill) = style.fill {
-                    let d = path_data(group.iter().map(|s| &s.body), decimals);
-                    fill_path(out, "fill", &names, fill, &d);
-                }
-            }
-            StrokeKind::Shape => {
-                let ink = style.ink.filter(|_| style.ink_width > 0.0);
-                if style.fill.is_none() && ink.is_none() {
-                    continue;
-                }
-                let d = path_data(std::iter::once(&first.centreline), decimals);
-                if d.is_empty() {
-                    continue;
-                }
-                let fill = style
-                    .fill
-                    .map_or_else(|| " fill=\"none\"".to_string(), |c| paint_attrs("fill", c));
-                let _ = writeln!(
-                    out,
-                    "<path class=\"shape\" data-strokes=\"{names}\"{fill}{} d=\"{d}\"/>",
-                    ink.map_or(String::new(), |c| ink_attrs(c, style.ink_width, decimals))
-                );
-            }
-            StrokeKind::Line => {
-                let Some(colour) = style.ink.or(style.fill) else {
-                    continue;
-                };
-                if style.ink_width <= 0.0 || style.ink_width.is_nan() {
-                    continue;
-                }
-                let d = path_data(std::iter::once(&first.centreline), decimals);
-                if d.is_empty() {
-                    continue;
-                }
-                let _ = writeln!(
-                    out,
-                    "<path class=\"line\" data-strokes=\"{names}\" fill=\"none\"{} d=\"{d}\"/>",
-                    ink_attrs(colour, style.ink_width, decimals)
-                );
-            }
+        if !self.shadows_open {
+            out.push_str("<g id=\"shadows\">\n");
+            self.shadows_open = true;
         }
-    }
-}
-
-fn fill_path(out: &mut String, class: &str, names: &str, colour: Rgba, d: &str) {
-    if !d.is_empty() {
+        let px = |v: f32| num(v, PX_DECIMALS);
         let _ = writeln!(
             out,
-            "<path class=\"{class}\" data-strokes=\"{names}\"{} d=\"{d}\"/>",
-            paint_attrs("fill", colour)
+            "<ellipse cx=\"{}\" cy=\"{}\" rx=\"{}\" ry=\"{}\" fill=\"url(#shadow)\" fill-opacity=\"{}\"/>",
+            px(o.cx),
+            px(o.cy),
+            px(o.rx),
+            px(o.ry),
+            num(o.alpha, 4)
+        );
+    }
+
+    fn begin_group(&mut self, name: &str, transform: Transform) {
+        self.close_shadows();
+        // The transform scales alike along both axes (a flip at most).
+        self.decimals = world_decimals(transform.sx.abs());
+        let _ = writeln!(
+            self.out,
+            "<g id=\"{}\" transform=\"{}\">",
+            escape(name),
+            matrix(transform)
+        );
+    }
+
+    fn end_group(&mut self) {
+        self.out.push_str("</g>\n");
+        self.decimals = PX_DECIMALS;
+    }
+
+    fn path(&mut self, part: &Part<'_>, style: PathStyle) {
+        let d = path_data(part.runs(), self.decimals);
+        let _ = write!(self.out, "<path class=\"{}\"", part.layer.name());
+        if !part.strokes.is_empty() {
+            let rig = self.rig;
+            let names: Vec<&str> = part
+                .strokes
+                .iter()
+                .map(|s| rig.strokes().get(s.stroke).map_or("", |s| s.name()))
+                .collect();
+            let _ = write!(self.out, " data-strokes=\"{}\"", escape(&names.join(", ")));
+        }
+        let fill = style
+            .fill
+            .map_or_else(|| " fill=\"none\"".to_string(), |c| paint_attrs("fill", c));
+        let ink = style
+            .ink
+            .map_or(String::new(), |(c, width)| ink_attrs(c, width, self.decimals));
+        let _ = writeln!(self.out, "{fill}{ink} d=\"{d}\"/>");
+    }
+
+    fn fade(&mut self, fade: &Fade<'_>) {
+        let id = self.fades;
+        self.fades += 1;
+        let c = fade.colour;
+        let opacity = (fade.opacity * f32::from(c.a) / 255.0).clamp(0.0, 1.0);
+        let colour = format!("#{:02x}{:02x}{:02x}", c.r, c.g, c.b);
+        let _ = writeln!(
+            self.out,
+            "<defs><linearGradient id=\"fade{id}\" gradientUnits=\"userSpaceOnUse\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\">\
+             <stop offset=\"0\" stop-color=\"{colour}\" stop-opacity=\"{}\"/>\
+             <stop offset=\"1\" stop-color=\"{colour}\" stop-opacity=\"0\"/></linearGradient></defs>",
+            self.num(fade.from.x),
+            self.num(fade.from.y),
+            self.num(fade.to.x),
+            self.num(fade.to.y),
+            num(opacity, 4)
+        );
+        let mut d = String::new();
+        for (i, p) in fade.outline.iter().enumerate() {
+            let _ = write!(
+                d,
+                "{}{},{}",
+                if i == 0 { "M" } else { " L" },
+                self.num(p.x),
+                self.num(p.y)
+            );
+        }
+        let _ = writeln!(
+            self.out,
+            "<path class=\"speed-line\" fill=\"url(#fade{id})\" d=\"{d} Z\"/>"
         );
     }
 }

@@ -1,20 +1,22 @@
 //! A frame's drawing as data: every shape [`ClipRenderer::paint`] fills or strokes, in pixels
-//! and in painting order, for another 2D library to draw the same frame (the benchmark's
+//! and in painting order (a [`Painter`] that records), for another 2D library to draw the same frame (the benchmark's
 //! peer comparison). Serializes to JSON.
 //!
 //! This is benchmark support, not an export format: its shape follows the painter.
 
+use glam::Vec2;
 use serde::Serialize;
 use tiny_skia::Transform;
 
 use super::clip::ClipRenderer;
-use super::frame::FrameScratch;
-use super::{Painter, paint_frame, stage};
+use super::compose::{Fade, Painter, Part, PathStyle, paint_scene};
+use super::scratch::FrameScratch;
+use super::stage::{self, GroundMarks, ShadowOval};
 use crate::geom::Polylines;
 use crate::rig2d::Rgba;
 
 /// One frame's drawing on a canvas of `width` x `height` pixels, y down.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct FrameDrawing {
     /// The frame drawn.
     pub frame: usize,
@@ -57,6 +59,20 @@ pub enum DrawOp {
         /// Its sides.
         ltrb: [f32; 4],
     },
+    /// A closed polygon filled with one colour whose opacity fades linearly from `opacity`
+    /// at `from` to nothing at `to` (a speed line).
+    Fade {
+        /// The colour (its alpha multiplies the opacity).
+        colour: [u8; 4],
+        /// The closed outline, points `[x, y]`.
+        polygon: Vec<[f32; 2]>,
+        /// Where the fade starts.
+        from: [f32; 2],
+        /// Where it has faded to nothing.
+        to: [f32; 2],
+        /// Opacity at `from`, 0 to 1.
+        opacity: f32,
+    },
     /// An ellipse filled with a radial gradient from its centre to its rim (a soft shadow).
     Shadow {
         /// Centre.
@@ -73,112 +89,132 @@ fn rgba(c: Rgba) -> [u8; 4] {
 }
 
 /// Records what a painter is asked to paint, mapped to pixels.
+#[derive(Default)]
 struct Recorder {
-    transform: Transform,
-    ops: Vec<DrawOp>,
+    /// The open groups' transforms, innermost last.
+    groups: Vec<Transform>,
+    drawing: FrameDrawing,
 }
 
 impl Recorder {
-    fn runs<'l>(&self, lines: &'l Polylines) -> impl Iterator<Item = (Vec<[f32; 2]>, bool)> + 'l {
-        let t = self.transform;
-        lines.runs().map(move |(run, closed)| {
-            let points = run
-                .iter()
-                .map(|p| {
-                    let mut q = tiny_skia::Point::from_xy(p.x, p.y);
-                    t.map_point(&mut q);
-                    [q.x, q.y]
-                })
-                .collect();
-            (points, closed)
-        })
+    fn transform(&self) -> Transform {
+        self.groups.last().copied().unwrap_or_default()
+    }
+
+    fn point(&self, p: Vec2) -> [f32; 2] {
+        let mut q = tiny_skia::Point::from_xy(p.x, p.y);
+        self.transform().map_point(&mut q);
+        [q.x, q.y]
+    }
+
+    fn runs<'l>(&'l self, lines: &'l Polylines) -> impl Iterator<Item = (Vec<[f32; 2]>, bool)> + 'l {
+        lines
+            .runs()
+            .map(move |(run, closed)| (run.iter().map(|&p| self.point(p)).collect(), closed))
     }
 }
 
 impl Painter for Recorder {
-    fn fill<'a>(&mut self, all: impl Iterator<Item = &'a Polylines> + Clone, colour: Rgba) {
-        let polygons: Vec<Vec<[f32; 2]>> = all.flat_map(|l| self.runs(l).map(|(p, _)| p)).collect();
-        if !polygons.is_empty() {
-            self.ops.push(DrawOp::Fill {
+    fn clear(&mut self, width: u32, height: u32, background: Rgba) {
+        self.drawing.width = width;
+        self.drawing.height = height;
+        self.drawing.background = rgba(background);
+    }
+
+    fn ground(&mut self, marks: &GroundMarks, colour: Rgba) {
+        let half = 0.5 * marks.weight;
+        let w = self.drawing.width as f32;
+        self.drawing.ops.push(DrawOp::Rect {
+            colour: rgba(colour),
+            ltrb: [0.0, marks.y - half, w, marks.y + half],
+        });
+        if !marks.ticks.is_empty() {
+            self.drawing.ops.push(DrawOp::Stroke {
                 colour: rgba(colour),
-                polygons,
+                width: marks.weight,
+                closed: vec![false; marks.ticks.len()],
+                lines: marks
+                    .ticks
+                    .iter()
+                    .map(|&(a, b)| vec![[a.x, a.y], [b.x, b.y]])
+                    .collect(),
             });
         }
     }
 
-    fn line(&mut self, lines: &Polylines, colour: Rgba, width: f32) {
-        if width <= 0.0 || width.is_nan() || lines.is_empty() {
-            return;
+    fn shadow(&mut self, o: &ShadowOval) {
+        let (r, g, b, a) = stage::SHADOW;
+        let rgb = [r, g, b].map(|c| f32::from(c) / 255.0);
+        self.drawing.ops.push(DrawOp::Shadow {
+            centre: [o.cx, o.cy],
+            radii: [o.rx, o.ry],
+            stops: stage::SHADOW_STOPS
+                .iter()
+                .map(|&(at, k)| (at, [rgb[0], rgb[1], rgb[2], a * o.alpha * k]))
+                .collect(),
+        });
+    }
+
+    fn begin_group(&mut self, _name: &str, transform: Transform) {
+        let inner = match self.groups.last() {
+            Some(outer) => outer.pre_concat(transform),
+            None => transform,
+        };
+        self.groups.push(inner);
+    }
+
+    fn end_group(&mut self) {
+        self.groups.pop();
+    }
+
+    fn path(&mut self, part: &Part<'_>, style: PathStyle) {
+        if let Some(colour) = style.fill {
+            let polygons = part.runs().flat_map(|l| self.runs(l).map(|(p, _)| p)).collect();
+            self.drawing.ops.push(DrawOp::Fill {
+                colour: rgba(colour),
+                polygons,
+            });
         }
-        let (lines, closed): (Vec<_>, Vec<_>) = self.runs(lines).unzip();
-        // The transform scales alike along both axes (a flip at most).
-        let width = width * self.transform.sx.abs();
-        self.ops.push(DrawOp::Stroke {
-            colour: rgba(colour),
-            width,
-            lines,
-            closed,
+        if let Some((colour, width)) = style.ink {
+            let (lines, closed) = part.runs().flat_map(|l| self.runs(l)).unzip();
+            // The transform scales alike along both axes (a flip at most).
+            let width = width * self.transform().sx.abs();
+            self.drawing.ops.push(DrawOp::Stroke {
+                colour: rgba(colour),
+                width,
+                lines,
+                closed,
+            });
+        }
+    }
+
+    fn fade(&mut self, fade: &Fade<'_>) {
+        let polygon = fade.outline.iter().map(|&p| self.point(p)).collect();
+        self.drawing.ops.push(DrawOp::Fade {
+            colour: rgba(fade.colour),
+            polygon,
+            from: self.point(fade.from),
+            to: self.point(fade.to),
+            opacity: fade.opacity,
         });
     }
 }
 
 impl ClipRenderer<'_> {
     /// What [`ClipRenderer::paint`] draws for the frame prepared in `scratch`, as shapes in
-    /// pixels: the ground, the shadows, then the character.
+    /// pixels: [`ClipRenderer::scene`] recorded.
     ///
     /// # Panics
     /// If nothing was sampled into `scratch`.
     #[must_use]
     pub fn drawing(&self, scratch: &FrameScratch) -> FrameDrawing {
-        let frame = scratch
-            .frame()
-            .expect("ClipRenderer::sample_into comes before drawing");
-        let transform = self.transform(frame);
-        let (w, h) = (self.settings.width, self.settings.height);
-        let mut ops = Vec::new();
-        if let Some(colour) = self.settings.ground {
-            let marks = stage::ground_marks(&self.stage, transform, w as f32, h as f32);
-            let half = 0.5 * marks.weight;
-            ops.push(DrawOp::Rect {
-                colour: rgba(colour),
-                ltrb: [0.0, marks.y - half, w as f32, marks.y + half],
-            });
-            if !marks.ticks.is_empty() {
-                ops.push(DrawOp::Stroke {
-                    colour: rgba(colour),
-                    width: marks.weight,
-                    closed: vec![false; marks.ticks.len()],
-                    lines: marks
-                        .ticks
-                        .iter()
-                        .map(|&(a, b)| vec![[a.x, a.y], [b.x, b.y]])
-                        .collect(),
-                });
-            }
-        }
-        if self.settings.shadows {
-            let ovals = stage::shadow_ovals(&self.stage, scratch.art(), scratch.pose(), transform);
-            let (r, g, b, a) = stage::SHADOW;
-            let rgb = [r, g, b].map(|c| f32::from(c) / 255.0);
-            ops.extend(ovals.into_iter().map(|o| {
-                DrawOp::Shadow {
-                    centre: [o.cx, o.cy],
-                    radii: [o.rx, o.ry],
-                    stops: stage::SHADOW_STOPS
-                        .iter()
-                        .map(|&(at, k)| (at, [rgb[0], rgb[1], rgb[2], a * o.alpha * k]))
-                        .collect(),
-                }
-            }));
-        }
-        let mut recorder = Recorder { transform, ops };
-        paint_frame(scratch.art(), &mut recorder);
+        let mut recorder = Recorder::default();
+        paint_scene(&self.scene(scratch), &mut recorder);
         FrameDrawing {
-            frame,
-            width: w,
-            height: h,
-            background: rgba(self.settings.background),
-            ops: recorder.ops,
+            frame: scratch
+                .frame()
+                .expect("ClipRenderer::sample_into comes before drawing"),
+            ..recorder.drawing
         }
     }
 }

@@ -6,60 +6,17 @@
 //! [`ClipRenderer::deform_into`] (the art bent and flattened) and [`ClipRenderer::paint`]
 //! (pixels). [`ClipRenderer::render_with`] runs all four.
 
-use tiny_skia::{Color, Pixmap, PixmapMut};
+use tiny_skia::{Pixmap, PixmapMut};
 
-use super::clip::{ClipRenderer, RenderError};
+use super::clip::ClipRenderer;
+use super::compose::{Scene, paint_scene};
 use super::encode::{PngCompression, encode_png_into};
-use super::stage;
-use crate::anim::{self, Pose};
-use crate::geom::DeformedFrame;
-use crate::solve::BoneDeform;
-
-/// The storage of one frame's pose, deformers and bent art, reused from frame to frame.
-///
-/// Keep one per thread. What it holds belongs to the last frame sampled into it.
-#[derive(Clone, Debug, Default)]
-pub struct FrameScratch {
-    frame: Option<usize>,
-    pose: Pose,
-    deformers: Vec<BoneDeform>,
-    art: DeformedFrame,
-}
-
-impl FrameScratch {
-    /// The frame last sampled into it.
-    #[must_use]
-    pub fn frame(&self) -> Option<usize> {
-        self.frame
-    }
-
-    /// Its pose: every bone in world space.
-    #[must_use]
-    pub fn pose(&self) -> &Pose {
-        &self.pose
-    }
-
-    /// Its deformers, indexed by bone (after [`ClipRenderer::bend_into`]).
-    #[must_use]
-    pub fn deformers(&self) -> &[BoneDeform] {
-        &self.deformers
-    }
-
-    /// Its bent art (after [`ClipRenderer::deform_into`]).
-    #[must_use]
-    pub fn art(&self) -> &DeformedFrame {
-        &self.art
-    }
-
-    pub(super) fn into_parts(self) -> (Pose, Vec<BoneDeform>, DeformedFrame) {
-        (self.pose, self.deformers, self.art)
-    }
-
-    fn sampled(&self) -> usize {
-        self.frame
-            .expect("ClipRenderer::sample_into comes before the other stages")
-    }
-}
+use super::scratch::FrameScratch;
+use super::settings::RenderError;
+use super::skia::PixmapPainter;
+use super::{overlay, stage};
+use crate::anim;
+use crate::geom;
 
 /// What one thread keeps from frame to frame to render and encode: the renderer's scratch, a
 /// pixmap, and the encoder's buffers. After the first frame nothing is allocated.
@@ -154,8 +111,49 @@ impl ClipRenderer<'_> {
             .deform_into(&scratch.deformers, tolerance, &mut scratch.art);
     }
 
+    /// What the prepared frame shows, ready for any [`Painter`](super::Painter): the
+    /// background, ground, shadows, the character's strokes and the overlays the settings
+    /// ask for, in painting order.
+    ///
+    /// # Panics
+    /// If nothing was sampled into `scratch`.
+    #[must_use]
+    pub fn scene<'s>(&self, scratch: &'s FrameScratch) -> Scene<'s> {
+        let frame = scratch.sampled();
+        let transform = self.transform(frame);
+        let (w, h) = (self.settings.width, self.settings.height);
+        let overlays = &self.settings.overlays;
+        Scene {
+            width: w,
+            height: h,
+            background: self.settings.background,
+            transform,
+            ground: self.settings.ground.map(|colour| {
+                (
+                    stage::ground_marks(&self.stage, transform, w as f32, h as f32),
+                    colour,
+                )
+            }),
+            shadows: if self.settings.shadows {
+                stage::shadow_ovals(&self.stage, &scratch.art, &scratch.pose, transform)
+            } else {
+                Vec::new()
+            },
+            strokes: scratch.art.strokes(),
+            fades: overlays.motion_lines.as_ref().map_or_else(Vec::new, |settings| {
+                let lines = geom::speed_lines(self.rig, self.clip, frame, self.stage.height, settings);
+                overlay::place_speed_lines(self.rig, &scratch.art, &lines)
+            }),
+            line_of_action: overlays
+                .line_of_action
+                .then(|| overlay::line_of_action_line(self.rig, &scratch.pose, self.stage.height / 45.0))
+                .flatten(),
+        }
+    }
+
     /// Stage 4: paints the prepared frame into a pixmap of the settings' size: background,
-    /// ground, shadows, then the character.
+    /// ground, shadows, then the character ([`ClipRenderer::scene`] through a
+    /// [`PixmapPainter`]).
     ///
     /// # Errors
     /// [`RenderError::SizeMismatch`].
@@ -164,32 +162,7 @@ impl ClipRenderer<'_> {
     /// If nothing was sampled into `scratch`.
     pub fn paint(&self, scratch: &FrameScratch, pixmap: &mut PixmapMut<'_>) -> Result<(), RenderError> {
         self.check_canvas(pixmap)?;
-        let bg = self.settings.background;
-        pixmap.fill(Color::from_rgba8(bg.r, bg.g, bg.b, bg.a));
-        let transform = self.transform(scratch.sampled());
-        if let Some(colour) = self.settings.ground {
-            stage::draw_ground(&self.stage, colour, transform, pixmap);
-        }
-        if self.settings.shadows {
-            stage::draw_shadows(&self.stage, &scratch.art, &scratch.pose, transform, pixmap);
-        }
-        match &self.settings.overlays.motion_lines {
-            None => super::draw_frame(&scratch.art, transform, pixmap),
-            Some(lines) => {
-                let lines = crate::geom::speed_lines(
-                    self.rig,
-                    self.clip,
-                    scratch.sampled(),
-                    self.stage.height,
-                    lines,
-                );
-                super::overlay::draw_with_speed_lines(self.rig, &scratch.art, &lines, transform, pixmap);
-            }
-        }
-        if self.settings.overlays.line_of_action {
-            let width = self.stage.height / 45.0;
-            super::overlay::draw_line_of_action(self.rig, &scratch.pose, width, transform, pixmap);
-        }
+        paint_scene(&self.scene(scratch), &mut PixmapPainter::new(pixmap));
         Ok(())
     }
 

@@ -3,16 +3,14 @@
 //! shrinks and fades as it lifts.
 
 use glam::Vec2;
-use tiny_skia::{
-    Color, GradientStop, Paint, PathBuilder, PixmapMut, Point, RadialGradient, Rect, SpreadMode, Transform,
-};
+use tiny_skia::{Point, Transform};
 
 use crate::anim::Pose;
 use crate::geom::DeformedFrame;
-use crate::rig2d::{BoneId, Rgba, Rig};
+use crate::rig2d::{BoneId, Rig};
 
 /// The shadow's colour at its centre: a warm dark brown, a third opaque.
-pub(crate) const SHADOW: (u8, u8, u8, f32) = (72, 54, 38, 0.34);
+pub const SHADOW: (u8, u8, u8, f32) = (72, 54, 38, 0.34);
 
 /// The stage of one clip, fixed when the renderer is built.
 #[derive(Clone, Debug)]
@@ -88,7 +86,7 @@ impl Caster {
 
 /// The ground line and its tick marks on a canvas, in pixels.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) struct GroundMarks {
+pub struct GroundMarks {
     /// The line's y.
     pub y: f32,
     /// The line's and the ticks' weight.
@@ -138,44 +136,25 @@ pub(crate) fn ground_marks(plan: &StagePlan, transform: Transform, width: f32, h
     marks
 }
 
-/// Draws the ground line across the canvas and its tick marks, through `transform`.
-pub(crate) fn draw_ground(plan: &StagePlan, colour: Rgba, transform: Transform, pixmap: &mut PixmapMut<'_>) {
-    let (w, h) = (pixmap.width() as f32, pixmap.height() as f32);
-    let marks = ground_marks(plan, transform, w, h);
-    let paint = super::paint(colour);
-    let (gy, weight) = (marks.y, marks.weight);
-    if let Some(r) = Rect::from_ltrb(0.0, gy - 0.5 * weight, w, gy + 0.5 * weight) {
-        pixmap.fill_rect(r, &paint, Transform::identity(), None);
-    }
-    let mut pb = PathBuilder::new();
-    for (a, b) in &marks.ticks {
-        pb.move_to(a.x, a.y);
-        pb.line_to(b.x, b.y);
-    }
-    if let Some(path) = pb.finish() {
-        let stroke = tiny_skia::Stroke {
-            width: weight,
-            line_cap: tiny_skia::LineCap::Round,
-            ..tiny_skia::Stroke::default()
-        };
-        pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
-    }
-}
-
 /// A contact shadow on a canvas, in pixels: an ellipse filled with [`SHADOW`] fading out
 /// through [`SHADOW_STOPS`], its opacity scaled by `alpha`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct ShadowOval {
+pub struct ShadowOval {
+    /// Centre x.
     pub cx: f32,
+    /// Centre y.
     pub cy: f32,
+    /// Radius along x.
     pub rx: f32,
+    /// Radius along y.
     pub ry: f32,
+    /// The factor on [`SHADOW`]'s opacity (1 on the ground, less as the caster lifts).
     pub alpha: f32,
 }
 
 /// The radial stops of a shadow: offset from the centre (0) to the rim (1), and the factor
 /// on the shadow's opacity there.
-pub(crate) const SHADOW_STOPS: [(f32, f32); 3] = [(0.0, 1.0), (0.55, 0.75), (1.0, 0.0)];
+pub const SHADOW_STOPS: [(f32, f32); 3] = [(0.0, 1.0), (0.55, 0.75), (1.0, 0.0)];
 
 /// The contact shadows of one frame on the canvas through `transform`.
 pub(crate) fn shadow_ovals(
@@ -205,59 +184,6 @@ pub(crate) fn shadow_ovals(
         }
     }
     out
-}
-
-/// Draws a soft elliptical shadow on the ground under each caster.
-pub(crate) fn draw_shadows(
-    plan: &StagePlan,
-    frame: &DeformedFrame,
-    pose: &Pose,
-    transform: Transform,
-    pixmap: &mut PixmapMut<'_>,
-) {
-    for o in shadow_ovals(plan, frame, pose, transform) {
-        let (r, g, b, a) = SHADOW;
-        let colour = |k: f32| {
-            Color::from_rgba(
-                r as f32 / 255.0,
-                g as f32 / 255.0,
-                b as f32 / 255.0,
-                a * o.alpha * k,
-            )
-            .unwrap_or(Color::TRANSPARENT)
-        };
-        let stops = SHADOW_STOPS
-            .iter()
-            .map(|&(at, k)| GradientStop::new(at, colour(k)))
-            .collect();
-        let Some(shader) = RadialGradient::new(
-            Point::from_xy(0.0, 0.0),
-            0.0,
-            Point::from_xy(0.0, 0.0),
-            1.0,
-            stops,
-            SpreadMode::Pad,
-            Transform::from_row(o.rx, 0.0, 0.0, o.ry, o.cx, o.cy),
-        ) else {
-            continue;
-        };
-        let paint = Paint {
-            shader,
-            anti_alias: true,
-            ..Paint::default()
-        };
-        if let Some(oval) = Rect::from_xywh(o.cx - o.rx, o.cy - o.ry, 2.0 * o.rx, 2.0 * o.ry)
-            && let Some(path) = PathBuilder::from_oval(oval)
-        {
-            pixmap.fill_path(
-                &path,
-                &paint,
-                tiny_skia::FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
-        }
-    }
 }
 
 /// The shadow of a footprint: centre x, radii and opacity, in world units. It is as wide as
