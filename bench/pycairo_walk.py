@@ -87,6 +87,18 @@ def draw(frame):
             ctx.set_source(gradient)
             ctx.fill()
             ctx.restore()
+        elif kind == "fade":
+            polygon = op["polygon"]
+            ctx.move_to(*polygon[0])
+            for p in polygon[1:]:
+                ctx.line_to(*p)
+            ctx.close_path()
+            r, g, b, a = rgba(op["colour"])
+            gradient = cairo.LinearGradient(*op["from"], *op["to"])
+            gradient.add_color_stop_rgba(0, r, g, b, a * op["opacity"])
+            gradient.add_color_stop_rgba(1, r, g, b, 0)
+            ctx.set_source(gradient)
+            ctx.fill()
         else:
             raise ValueError(f"frame {frame['frame']}: unknown drawing op {kind!r}")
     return surface

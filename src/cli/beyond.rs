@@ -26,6 +26,11 @@ pub enum OverlayArg {
 }
 
 impl OverlayArgs {
+    /// Whether any overlay is asked for.
+    pub fn any(&self) -> bool {
+        !self.overlay.is_empty() || self.motion_lines
+    }
+
     /// Turns on in `settings` what the flags ask for.
     pub fn apply(&self, settings: &mut RenderSettings) {
         if self.overlay.contains(&OverlayArg::LineOfAction) {

@@ -64,6 +64,12 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
             "--single-file: only with --format json (SVG is one document per frame)",
         ));
     }
+    if a.format == ExportFormat::Json && a.look.overlays().any() {
+        return Err(bad_input(
+            "--overlay, --motion-lines: JSON geometry holds the strokes alone, not what is drawn over \
+             them; use --format svg to export the overlays",
+        ));
+    }
     a.look.options()?;
     a.look.settings()?;
     check_out_dir(&a.out, a.force)?;

@@ -148,6 +148,11 @@ enum FramingArg {
 }
 
 impl LookArgs {
+    /// The overlay flags.
+    pub(super) fn overlays(&self) -> &super::beyond::OverlayArgs {
+        &self.overlay
+    }
+
     pub(super) fn options(&self) -> anyhow::Result<SolveOptions> {
         let mut options = self.bend.options()?;
         options.straight = self.straight;

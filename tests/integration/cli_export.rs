@@ -208,3 +208,84 @@ fn bad_usage_exits_2_before_writing() {
         assert!(!dir.exists(), "{all:?} created the directory");
     }
 }
+
+#[test]
+fn svg_export_draws_the_overlays_it_is_asked_for() {
+    let plain = scratch("overlay-none");
+    let drawn = scratch("overlay-both");
+    export(&plain, &["--format", "svg", "--frames", "6..6"]);
+    export(
+        &drawn,
+        &[
+            "--format",
+            "svg",
+            "--frames",
+            "6..6",
+            "--overlay",
+            "line-of-action",
+            "--motion-lines",
+        ],
+    );
+    let read = |dir: &Path| std::fs::read_to_string(dir.join("frame_0006.svg")).unwrap();
+    let (plain, drawn) = (read(&plain), read(&drawn));
+    assert_ne!(plain, drawn, "the overlays change the document");
+    let doc = roxmltree::Document::parse(&drawn).unwrap();
+    let class = |c: &str| {
+        doc.descendants()
+            .filter(|n| n.attribute("class") == Some(c))
+            .count()
+    };
+    assert_eq!(class("line-of-action"), 1, "one line of action");
+    assert!(class("speed-line") >= 1, "the walk's fast feet trail speed lines");
+    // The line of action is drawn last, over the character, and speed lines fill with
+    // gradients defined in the document.
+    let last = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("path"))
+        .last()
+        .unwrap();
+    assert_eq!(last.attribute("class"), Some("line-of-action"));
+    for line in doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("speed-line"))
+    {
+        let id = line
+            .attribute("fill")
+            .unwrap()
+            .trim_start_matches("url(#")
+            .trim_end_matches(')');
+        assert!(
+            doc.descendants().any(|n| n.attribute("id") == Some(id)),
+            "gradient {id} is defined"
+        );
+    }
+    let plain_doc = roxmltree::Document::parse(&plain).unwrap();
+    assert!(
+        !plain_doc
+            .descendants()
+            .any(|n| matches!(n.attribute("class"), Some("line-of-action" | "speed-line"))),
+        "no overlays unless asked"
+    );
+}
+
+#[test]
+fn json_export_refuses_overlays_it_cannot_hold() {
+    for flag in [&["--overlay", "line-of-action"][..], &["--motion-lines"][..]] {
+        let dir = scratch("overlay-json");
+        let out = dir.display().to_string();
+        let mut args = vec![
+            "export",
+            "builtin:walker",
+            "--format",
+            "json",
+            "--out",
+            out.as_str(),
+        ];
+        args.extend_from_slice(flag);
+        let o = toonbend(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("--format svg"), "{err}");
+        assert!(!dir.exists(), "nothing written");
+    }
+}

@@ -313,3 +313,51 @@ fn the_export_doc_example_reads_and_names_every_field_a_real_file_has() {
         );
     }
 }
+
+/// Frame `frame`'s SVG rasterized by resvg, an SVG renderer of its own, as straight RGBA.
+fn svg_pixels(svg: &str) -> image::RgbaImage {
+    let tree = resvg::usvg::Tree::from_str(svg, &resvg::usvg::Options::default()).unwrap();
+    let size = tree.size().to_int_size();
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(size.width(), size.height()).unwrap();
+    resvg::render(
+        &tree,
+        resvg::tiny_skia::Transform::default(),
+        &mut pixmap.as_mut(),
+    );
+    image::RgbaImage::from_fn(size.width(), size.height(), |x, y| {
+        let c = pixmap.pixel(x, y).unwrap().demultiply();
+        image::Rgba([c.red(), c.green(), c.blue(), c.alpha()])
+    })
+}
+
+#[test]
+fn the_svg_painter_and_the_pixmap_painter_draw_the_same_frame() {
+    use toonbend::geom::SpeedLineSettings;
+    use toonbend::render::Overlays;
+
+    let rig = walker();
+    let with_overlays = RenderSettings {
+        width: 256,
+        height: 256,
+        overlays: Overlays {
+            line_of_action: true,
+            motion_lines: Some(SpeedLineSettings::default()),
+        },
+        ..RenderSettings::default()
+    };
+    for clip in ["walk", "throw"] {
+        let clip = rig.clip_id(clip).unwrap();
+        let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &with_overlays).unwrap();
+        for frame in [2, 9, r.frames() - 1] {
+            let name = format!("svg-{}-{frame}", rig.clip(clip).name());
+            let png = crate::support::straight_rgba(&r.frame_pixmap(frame).unwrap());
+            let svg = svg_pixels(&frame_svg(&r, frame).unwrap());
+            // Two rasterizers differ along anti-aliased edges only: a pixel or two here,
+            // against about a thousand when the line of action is left out.
+            let allowed = 64;
+            if let Err(message) = crate::support::compare_images(&name, &png, &svg, 16, allowed) {
+                panic!("{message}");
+            }
+        }
+    }
+}

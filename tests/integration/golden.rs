@@ -4,8 +4,6 @@
 //! rewrites the references in `tests/golden/` and then fails, so a regeneration never
 //! passes silently.
 
-use std::path::PathBuf;
-
 use toonbend::anim;
 use toonbend::bend::BendSolution;
 use toonbend::geom::PreparedRig;
@@ -13,7 +11,7 @@ use toonbend::render::{ClipRenderer, RenderSettings, draw_frame, fit_transform};
 use toonbend::solve::{BoneFrame, deformers_into};
 use toonbend::{Rig, SolveOptions};
 
-use crate::support::root;
+use crate::support::{compare_images, root, straight_rgba};
 
 /// A channel may differ by this much before the pixel counts as different.
 const CHANNEL_THRESHOLD: u8 = 3;
@@ -121,51 +119,14 @@ fn check(name: &str, actual: &tiny_skia::Pixmap) {
             )
         })
         .to_rgba8();
-    let (w, h) = (actual.width(), actual.height());
-    assert_eq!(expected.dimensions(), (w, h), "{name}: size");
-    let mut differing = 0;
-    let mut diff = image::RgbaImage::new(w, h);
-    for y in 0..h {
-        for x in 0..w {
-            let a = actual.pixel(x, y).unwrap().demultiply();
-            let a = [a.red(), a.green(), a.blue(), a.alpha()];
-            let e = expected.get_pixel(x, y).0;
-            let off = a.iter().zip(&e).any(|(p, q)| p.abs_diff(*q) > CHANNEL_THRESHOLD);
-            differing += usize::from(off);
-            let grey = (e[0] as u16 + e[1] as u16 + e[2] as u16) / 6 + 128;
-            diff.put_pixel(
-                x,
-                y,
-                if off {
-                    image::Rgba([230, 20, 20, 255])
-                } else {
-                    image::Rgba([grey as u8; 4])
-                },
-            );
-        }
-    }
-    if differing > MAX_DIFFERING {
-        let dir = root().join("target/golden-failures");
-        std::fs::create_dir_all(&dir).unwrap();
-        let mut side = image::RgbaImage::new(3 * w, h);
-        for y in 0..h {
-            for x in 0..w {
-                let a = actual.pixel(x, y).unwrap().demultiply();
-                side.put_pixel(x, y, *expected.get_pixel(x, y));
-                side.put_pixel(w + x, y, *diff.get_pixel(x, y));
-                side.put_pixel(
-                    2 * w + x,
-                    y,
-                    image::Rgba([a.red(), a.green(), a.blue(), a.alpha()]),
-                );
-            }
-        }
-        let out: PathBuf = dir.join(format!("{name}.png"));
-        side.save(&out).unwrap();
-        panic!(
-            "{name}: {differing} pixels differ (at most {MAX_DIFFERING} allowed); expected|diff|actual in {}",
-            out.display()
-        );
+    if let Err(message) = compare_images(
+        name,
+        &expected,
+        &straight_rgba(actual),
+        CHANNEL_THRESHOLD,
+        MAX_DIFFERING,
+    ) {
+        panic!("{message}");
     }
 }
 
