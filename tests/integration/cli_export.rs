@@ -242,7 +242,7 @@ fn svg_export_draws_the_overlays_it_is_asked_for() {
     let last = doc
         .descendants()
         .filter(|n| n.has_tag_name("path"))
-        .last()
+        .next_back()
         .unwrap();
     assert_eq!(last.attribute("class"), Some("line-of-action"));
     for line in doc
