@@ -239,11 +239,7 @@ fn svg_export_draws_the_overlays_it_is_asked_for() {
     assert!(class("speed-line") >= 1, "the walk's fast feet trail speed lines");
     // The line of action is drawn last, over the character, and speed lines fill with
     // gradients defined in the document.
-    let last = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("path"))
-        .next_back()
-        .unwrap();
+    let last = doc.descendants().rfind(|n| n.has_tag_name("path")).unwrap();
     assert_eq!(last.attribute("class"), Some("line-of-action"));
     for line in doc
         .descendants()
