@@ -1,6 +1,7 @@
 //! Integration tests: one binary, one module per area. Modules that need the renderer or
 //! the binary are built with those features only, so the lean build tests the rest.
 
+mod architecture;
 #[cfg(feature = "cli")]
 mod bad_inputs;
 mod bend_vectors;
@@ -22,7 +23,6 @@ mod cli_export;
 mod cli_figures;
 #[cfg(feature = "cli")]
 mod cli_import_bvh;
-#[cfg(feature = "cli")]
 #[cfg(feature = "cli")]
 mod cli_parallel;
 #[cfg(feature = "cli")]
