@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use toonbend::figure::{SideBySide, encode_png};
 use toonbend::geom::SpeedLineSettings;
 use toonbend::render::{ClipRenderer, RenderSettings};
-use toonbend::{Rig, SolveOptions};
+use toonbend::{BendTuning, Rig, SolveOptions};
 
 const CELL: u32 = 320;
 
@@ -85,7 +85,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             frame: 17,
             labels: ["paper: hard switch", "--hyper-blend 20"],
             options: SolveOptions {
-                hyper_blend: Some(20f32.to_radians()),
+                tuning: BendTuning {
+                    hyper_blend: Some(20f32.to_radians()),
+                    ..BendTuning::default()
+                },
                 ..SolveOptions::default()
             },
             settings: |_| {},

@@ -7,7 +7,7 @@
 use std::time::{Duration, Instant};
 
 use crate::anim::{self, Pose};
-use crate::bend::{self, BendParams, BoneMotion};
+use crate::bend::{self, BoneMotion};
 use crate::realtime::{RealtimeBender, RealtimeOptions};
 use crate::render::{ClipRenderer, FrameWorker, PngCompression, RenderError, encode_png_into};
 use crate::rig2d::{ClipId, Rig};
@@ -99,10 +99,8 @@ pub struct BendTiming {
 pub fn time_bend_solve(rig: &Rig, clip: ClipId, options: &SolveOptions, budget: Duration) -> BendTiming {
     let c = rig.clip(clip);
     let frames = c.frames() as usize;
-    let space = options.motion_space.unwrap_or(rig.global_bend().motion_space);
-    let curve = options.curve.unwrap_or(rig.global_bend().curve);
-    let solver =
-        FrameSolver::new(rig, options.b_max, options.v_max, curve).with_hyper_blend(options.hyper_blend);
+    let space = options.tuning.motion_space_of(rig);
+    let solver = FrameSolver::new(rig, &options.tuning);
     let nb = solver.bones().len();
     let poses: Vec<Pose> = (0..=frames)
         .map(|t| {
@@ -125,16 +123,7 @@ pub fn time_bend_solve(rig: &Rig, clip: ClipId, options: &SolveOptions, budget: 
                 j2_next: next.bone(b).end,
                 j3: s.child.map(|c| now.bone(c).end),
             };
-            let params = BendParams {
-                b_max: options.b_max.unwrap_or(s.b_max),
-                v_max: options.v_max.unwrap_or(s.v_max),
-                alpha: s.alpha,
-                child_bias: s.child_bias,
-                front: s.front,
-                fps: rig.fps(),
-                curve,
-            };
-            motions.push((motion, params));
+            motions.push((motion, options.tuning.params(rig, s)));
         }
     }
     let math = repeat_median(budget, || {

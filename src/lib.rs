@@ -71,10 +71,15 @@
 //! ```
 //!
 //! ## Layers
-//! - [`bend`]: the math of one bone on one frame, the paper's smoothing, the arc. Depends on
-//!   `glam` alone.
+//! - [`bend`]: the math of one bone on one frame, the arc. Depends on `glam` alone.
+//! - [`smoothing`]: the paper's rule, the Gaussian and the spring over a bone's frames, each
+//!   in its whole-clip form and, where it can do without the future, its causal step.
+//! - [`words`]: the words that name the enums ([`Smoothing`], [`MotionSpace`], [`Curve`], ...)
+//!   in the file, on the command line and in the API, read by `FromStr` and written by
+//!   `Display`.
 //! - [`rig2d`] (the validated model), [`format`](mod@format) (its serde file form) and [`load`] (checks,
-//!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends).
+//!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends;
+//!   [`BendTuning`], the settings it shares with the real-time bender).
 //! - [`realtime`]: the bends tick by tick, for engines.
 //! - [`bvh`]: motion capture read, projected onto a plane and written as a rig.
 //! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends),
@@ -127,15 +132,18 @@ pub mod realtime;
 pub mod render;
 pub mod rig2d;
 pub mod sbend;
+pub mod smoothing;
 pub mod solve;
+pub mod words;
 
 pub use anim::{BonePose, Pose, sample, sample_into};
 pub use bend::{BendKind, BendParams, BendSolution, BoneArc, BoneMotion, Curve};
 pub use error::{Issue, LimitExceeded, Problem, RigError};
 pub use load::Limits;
-pub use realtime::{RealtimeBender, RealtimeOptions, RealtimeSmoothing};
-pub use rig2d::{BoneId, ClipId, MotionSpace, Rig, Smoothing};
-pub use solve::{BendStats, BoneDeform, BoneFrame, ClipBends, SolveOptions};
+pub use realtime::{RealtimeBender, RealtimeOptions};
+pub use rig2d::{BoneId, ClipId, MotionSpace, Rig};
+pub use smoothing::Smoothing;
+pub use solve::{BendStats, BendTuning, BoneDeform, BoneFrame, ClipBends, SolveOptions};
 
 /// The code of `docs/embedding.md`, compiled as doctests.
 #[cfg(doctest)]

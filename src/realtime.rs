@@ -5,7 +5,8 @@
 //! speed with the tick's own `dt`, which may change from tick to tick. Every rule of one frame
 //! (the child skew, hyperextended pairs, the curve, `b_max` and `v_max`) is the one
 //! [`ClipBends::solve`] uses; only the smoothing differs, since it may not wait for the future:
-//! see [`RealtimeSmoothing`].
+//! each [`Smoothing`] runs in its causal form, the paper's rule one tick late, and the
+//! Gaussian, which looks ahead, is refused ([`RealtimeBender::try_new`]).
 //!
 //! After the first tick the bender allocates nothing: it keeps its buffers, sized for the rig.
 //!
@@ -15,46 +16,29 @@
 use glam::Vec2;
 
 use crate::anim::{BonePose, Pose};
-use crate::bend::Curve;
 use crate::rig2d::{BoneId, MotionSpace, Rig};
-use crate::solve::{self, BoneDeform, BoneFrame, FrameSolver, SpringFollower};
+use crate::smoothing::{CausalSmoother, NotCausal, Smoothing};
+use crate::solve::{self, BendTuning, BoneDeform, BoneFrame, FrameSolver};
 
-/// How the bends are smoothed from tick to tick, using only what is known by then.
+/// Choices for a [`RealtimeBender`]. `Default` keeps the rig's settings and smooths with a
+/// spring ([`Smoothing::SPRING`]), whatever the rig's own smoothing.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum RealtimeSmoothing {
-    /// The raw bend of each tick.
-    None,
-    /// A critically damped spring following the raw bend, advanced by each tick's `dt`.
-    Spring {
-        /// Seconds for the follower to close half the gap to a held target.
-        half_life: f32,
-    },
-    /// The paper's rule (section 5.6) with one tick of latency: once tick `t` is known, the
-    /// output is tick `t - 1`'s, summed with tick `t`'s raw bend where their signs differ.
-    /// The bends then belong to the previous pose, which [`RealtimeBender::pose`] returns.
-    PaperDelayed,
+pub struct RealtimeOptions {
+    /// Tick-to-tick smoothing, in its causal form ([`Smoothing::causal`]): `None`, `Spring`,
+    /// or `Paper` one tick late. `Gaussian` looks ahead and is refused.
+    pub smoothing: Smoothing,
+    /// The bend settings replaced, as for a clip ([`SolveOptions::tuning`](crate::SolveOptions::tuning)).
+    pub tuning: BendTuning,
 }
 
-impl Default for RealtimeSmoothing {
+impl Default for RealtimeOptions {
     /// A spring with a 40 ms half-life: no latency, and it damps the sign flips of raw bends.
     fn default() -> Self {
-        RealtimeSmoothing::Spring { half_life: 0.04 }
+        RealtimeOptions {
+            smoothing: Smoothing::SPRING,
+            tuning: BendTuning::default(),
+        }
     }
-}
-
-/// Choices for a [`RealtimeBender`]. `Default` keeps the rig's settings and smooths with a spring.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct RealtimeOptions {
-    /// Tick-to-tick smoothing.
-    pub smoothing: RealtimeSmoothing,
-    /// Replaces the rig's motion space.
-    pub motion_space: Option<MotionSpace>,
-    /// Replaces every bone's `b_max` (radians).
-    pub b_max: Option<f32>,
-    /// Replaces every bone's `v_max` (rig units per second).
-    pub v_max: Option<f32>,
-    /// Replaces the rig's interpolation curve.
-    pub curve: Option<Curve>,
 }
 
 /// The bends of one character, tick by tick.
@@ -66,7 +50,7 @@ pub struct RealtimeOptions {
 /// [`bones`](RealtimeBender::bones).
 ///
 /// ```
-/// use toonbend::{Rig, RealtimeBender, RealtimeOptions, RealtimeSmoothing, sample};
+/// use toonbend::{Rig, RealtimeBender, RealtimeOptions, Smoothing, sample};
 ///
 /// let rig = Rig::from_json(r#"{
 ///   "format": "toonbend/1", "fps": 24,
@@ -79,7 +63,7 @@ pub struct RealtimeOptions {
 ///     "thigh": { "rotate": [ { "frame": 0, "value": -30 }, { "frame": 6, "value": 30 } ] }
 ///   } } }
 /// }"#)?;
-/// let options = RealtimeOptions { smoothing: RealtimeSmoothing::None, ..Default::default() };
+/// let options = RealtimeOptions { smoothing: Smoothing::None, ..Default::default() };
 /// let mut bender = RealtimeBender::new(&rig, options);
 /// let (clip, thigh) = (rig.clip_id("stride"), rig.bone_id("thigh").unwrap());
 /// let mut time = 0.0;
@@ -103,7 +87,8 @@ pub struct RealtimeOptions {
 pub struct RealtimeBender {
     solver: FrameSolver,
     space: MotionSpace,
-    smoothing: RealtimeSmoothing,
+    /// Ticks between a raw bend and its smoothed output: 0, or 1 for the paper's rule.
+    latency: u32,
     /// Setup length of every bone, to read a stretch off the joints.
     lengths: Vec<f32>,
     /// World poses of this tick and the last.
@@ -117,31 +102,40 @@ pub struct RealtimeBender {
     raw_prev: Vec<BoneFrame>,
     /// What the bender hands out.
     out: Vec<BoneFrame>,
-    springs: Vec<SpringFollower>,
+    /// One smoother per bendable bone.
+    smoothers: Vec<CausalSmoother>,
     deformers: Vec<BoneDeform>,
     ticks: u64,
 }
 
 impl RealtimeBender {
     /// A bender for `rig`'s bendable bones.
+    ///
+    /// # Panics
+    /// If `options.smoothing` cannot run tick by tick ([`Smoothing::Gaussian`]);
+    /// [`RealtimeBender::try_new`] returns the error instead.
     #[must_use]
     pub fn new(rig: &Rig, options: RealtimeOptions) -> RealtimeBender {
-        let curve = options.curve.unwrap_or(rig.global_bend().curve);
-        let solver = FrameSolver::new(rig, options.b_max, options.v_max, curve);
+        RealtimeBender::try_new(rig, options).unwrap_or_else(|e| panic!("RealtimeBender::new: {e}"))
+    }
+
+    /// A bender for `rig`'s bendable bones, or why its smoothing cannot run in real time.
+    ///
+    /// # Errors
+    /// [`NotCausal`] for a smoothing that looks ahead ([`Smoothing::Gaussian`]).
+    pub fn try_new(rig: &Rig, options: RealtimeOptions) -> Result<RealtimeBender, NotCausal> {
+        let smoother = options.smoothing.causal()?;
+        let solver = FrameSolver::new(rig, &options.tuning);
         let nb = solver.bones().len();
         let n = rig.bones().len();
         let still = BoneFrame::STILL;
-        let half_life = match options.smoothing {
-            RealtimeSmoothing::Spring { half_life } => half_life,
-            _ => 1.0,
-        };
         let pose = || Pose {
             bones: Vec::with_capacity(n),
         };
-        RealtimeBender {
+        Ok(RealtimeBender {
             solver,
-            space: options.motion_space.unwrap_or(rig.global_bend().motion_space),
-            smoothing: options.smoothing,
+            space: options.tuning.motion_space_of(rig),
+            latency: smoother.latency(),
             lengths: rig.bones().iter().map(|b| b.length()).collect(),
             world: pose(),
             world_prev: pose(),
@@ -150,10 +144,10 @@ impl RealtimeBender {
             raw: vec![still; nb],
             raw_prev: vec![still; nb],
             out: vec![still; nb],
-            springs: vec![SpringFollower::new(half_life); nb],
+            smoothers: vec![smoother; nb],
             deformers: Vec::with_capacity(n),
             ticks: 0,
-        }
+        })
     }
 
     /// Takes the pose of a new tick, `dt` seconds after the last, and solves it.
@@ -222,31 +216,24 @@ impl RealtimeBender {
             &mut self.raw,
         );
         let first = self.ticks == 0;
-        match self.smoothing {
-            RealtimeSmoothing::None => self.out.copy_from_slice(&self.raw),
-            RealtimeSmoothing::Spring { .. } => {
-                let step = if timed { dt } else { 0.0 };
-                for ((out, raw), spring) in self.out.iter_mut().zip(&self.raw).zip(&mut self.springs) {
-                    if first {
-                        spring.reset(raw.bend);
-                    }
-                    *out = BoneFrame {
-                        bend: spring.step(raw.bend, step),
-                        ..*raw
-                    };
-                }
-            }
-            RealtimeSmoothing::PaperDelayed if first => self.out.copy_from_slice(&self.raw),
-            RealtimeSmoothing::PaperDelayed => {
-                for ((out, prev), now) in self.out.iter_mut().zip(&self.raw_prev).zip(&self.raw) {
-                    let bend = if prev.bend * now.bend < 0.0 {
-                        prev.bend + now.bend
-                    } else {
-                        prev.bend
-                    };
-                    *out = BoneFrame { bend, ..*prev };
-                }
-            }
+        let step = if timed { dt } else { 0.0 };
+        // A smoother one tick late hands out the last tick's bend: the rest of the cell is
+        // that tick's too (on the first tick there is none, and this tick's is handed out).
+        let late = self.latency == 1 && !first;
+        let sources = if late { &self.raw_prev } else { &self.raw };
+        for (((out, raw), source), smoother) in self
+            .out
+            .iter_mut()
+            .zip(&self.raw)
+            .zip(sources)
+            .zip(&mut self.smoothers)
+        {
+            let bend = if first {
+                smoother.first_tick(raw.bend, step)
+            } else {
+                smoother.tick(raw.bend, step)
+            };
+            *out = BoneFrame { bend, ..*source };
         }
         self.solver.share_pair_bends(&mut self.out);
         self.ticks += 1;
@@ -265,7 +252,7 @@ impl RealtimeBender {
         self.solver.bones()
     }
 
-    /// The bends of the last tick (of the one before it with [`RealtimeSmoothing::PaperDelayed`]).
+    /// The bends of the last tick (of the one before it with [`Smoothing::Paper`]).
     #[must_use]
     pub fn output(&self) -> &[BoneFrame] {
         &self.out
@@ -284,10 +271,10 @@ impl RealtimeBender {
         self.get(bone).map_or(0.0, |c| c.bend)
     }
 
-    /// Ticks of latency: 1 with [`RealtimeSmoothing::PaperDelayed`], else 0.
+    /// Ticks of latency: 1 with [`Smoothing::Paper`], else 0.
     #[must_use]
     pub fn latency(&self) -> u32 {
-        u32::from(self.smoothing == RealtimeSmoothing::PaperDelayed)
+        self.latency
     }
 
     /// Ticks taken since the bender was made or reset.

@@ -5,6 +5,7 @@
 use glam::Vec2;
 
 use crate::bend::Curve;
+use crate::smoothing::Smoothing;
 
 /// Index of a bone in [`Rig::bones`]; parents always have smaller indices than their children.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -40,34 +41,7 @@ pub enum YAxis {
     Down,
 }
 
-/// Smoothing of the bends over a clip's frames.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub enum Smoothing {
-    /// The raw bends.
-    None,
-    /// The paper's rule (section 5.6): opposite-signed neighbours are summed.
-    #[default]
-    Paper,
-    /// A Gaussian window over the frames (wrapping on looping clips); `sigma` in frames.
-    Gaussian {
-        /// Standard deviation in frames.
-        sigma: f32,
-    },
-    /// A critically damped spring following the raw bend; `half_life` in seconds.
-    Spring {
-        /// Time for the follower to close half the gap.
-        half_life: f32,
-    },
-}
-
-impl Smoothing {
-    /// The default Gaussian: sigma 1.5 frames.
-    pub const GAUSSIAN: Smoothing = Smoothing::Gaussian { sigma: 1.5 };
-    /// The default spring: a 40 ms half-life.
-    pub const SPRING: Smoothing = Smoothing::Spring { half_life: 0.04 };
-}
-
-/// Where bone motion is measured.
+/// Where bone motion is measured. Its words, `world` and `root`, are the rig file's.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum MotionSpace {
     /// World space (the paper's choice): a travelling walk bends from its travel.
@@ -76,6 +50,9 @@ pub enum MotionSpace {
     /// The root bone's translation subtracted: the same walk as on a treadmill.
     Root,
 }
+
+// The words of the rig file's `motion_space`.
+crate::words::words!(MotionSpace, "motion space", { World => "world", Root => "root" });
 
 /// The global bend settings of a rig. Angles in radians.
 #[derive(Clone, Copy, Debug, PartialEq)]

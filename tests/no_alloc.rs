@@ -9,7 +9,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
 use glam::Vec2;
-use toonbend::{MotionSpace, Pose, RealtimeBender, RealtimeOptions, RealtimeSmoothing, Rig, sample_into};
+use toonbend::{BendTuning, MotionSpace, Pose, RealtimeBender, RealtimeOptions, Rig, Smoothing, sample_into};
 
 struct Counting;
 
@@ -65,16 +65,18 @@ fn ticks_after_the_first_allocate_nothing() {
     assert!(allocations(|| drop(std::hint::black_box(vec![1u8; 64]))) > 0);
 
     let smoothings = [
-        RealtimeSmoothing::None,
-        RealtimeSmoothing::Spring { half_life: 0.04 },
-        RealtimeSmoothing::PaperDelayed,
+        Smoothing::None,
+        Smoothing::Spring { half_life: 0.04 },
+        Smoothing::Paper,
     ];
     for smoothing in smoothings {
         for space in [MotionSpace::World, MotionSpace::Root] {
             let options = RealtimeOptions {
                 smoothing,
-                motion_space: Some(space),
-                ..RealtimeOptions::default()
+                tuning: BendTuning {
+                    motion_space: Some(space),
+                    ..BendTuning::default()
+                },
             };
             let mut bender = RealtimeBender::new(&rig, options);
             let mut pose = Pose::default();

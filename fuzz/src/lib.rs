@@ -3,7 +3,7 @@
 
 use glam::Vec2;
 use toonbend::bend::MAX_BEND;
-use toonbend::{ClipBends, Limits, Rig, Smoothing, SolveOptions};
+use toonbend::{BendTuning, ClipBends, Limits, Rig, Smoothing, SolveOptions};
 
 pub mod extreme;
 
@@ -33,15 +33,21 @@ pub fn option_sets() -> [SolveOptions; 4] {
         SolveOptions {
             causal: true,
             smoothing: Some(Smoothing::SPRING),
-            curve: Some(toonbend::Curve::Sin2),
-            motion_space: Some(toonbend::MotionSpace::Root),
+            tuning: BendTuning {
+                curve: Some(toonbend::Curve::Sin2),
+                motion_space: Some(toonbend::MotionSpace::Root),
+                ..BendTuning::default()
+            },
             ..SolveOptions::default()
         },
         SolveOptions {
             smoothing: Some(Smoothing::GAUSSIAN),
-            curve: Some(toonbend::Curve::Smoothstep),
-            b_max: Some(std::f32::consts::PI),
-            v_max: Some(1e-3),
+            tuning: BendTuning {
+                curve: Some(toonbend::Curve::Smoothstep),
+                b_max: Some(std::f32::consts::PI),
+                v_max: Some(1e-3),
+                ..BendTuning::default()
+            },
             ..SolveOptions::default()
         },
         SolveOptions {

@@ -14,7 +14,8 @@ use crate::format::{
 };
 use crate::load::Limits;
 
-/// The plane a capture is drawn in. The capture's up is +Y (as in CMU and Mixamo files).
+/// The plane a capture is drawn in. The capture's up is +Y (as in CMU and Mixamo files). Its
+/// words are `sagittal`, `frontal` and `auto`.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum Plane {
     /// The side view: forward (+Z, the CMU walks' direction of travel) drawn as +x, up as +y.
@@ -26,6 +27,9 @@ pub enum Plane {
     /// toward +x; +Z when the root barely travels.
     Auto,
 }
+
+// The words of `import-bvh --plane`.
+crate::words::words!(Plane, "plane", { Sagittal => "sagittal", Frontal => "frontal", Auto => "auto" });
 
 /// Choices for [`import`].
 #[derive(Clone, Debug, PartialEq)]

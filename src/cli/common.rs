@@ -3,9 +3,10 @@
 
 use anyhow::Context;
 use std::io::Read;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
-use toonbend::{ClipId, Limits, Rig, RigError};
+use toonbend::words::Named;
+use toonbend::{BendTuning, ClipId, Curve, Limits, MotionSpace, Rig, RigError, Smoothing, SolveOptions};
 
 /// The built-in example character, embedded so that it works from any directory.
 pub const BUILTIN_WALKER: &str = include_str!("../../examples/walk_cycle/walker.json");
@@ -137,6 +138,41 @@ pub fn choose_clip(rig: &Rig, name: Option<&str>, file: &Path) -> anyhow::Result
     }
 }
 
+/// A clap parser for the words of a model enum: clap lists [`Named::NAMES`] in help and
+/// completions, and `FromStr` reads the value (so a word's parameter, as in `gaussian:2`,
+/// gets through, and the model's message says what is wrong).
+pub fn words<T>() -> WordParser<T> {
+    WordParser(std::marker::PhantomData)
+}
+
+/// What [`words`] gives.
+pub struct WordParser<T>(std::marker::PhantomData<fn() -> T>);
+
+impl<T> Clone for WordParser<T> {
+    fn clone(&self) -> Self {
+        WordParser(std::marker::PhantomData)
+    }
+}
+
+impl<T: Named + Clone + Send + Sync + 'static> clap::builder::TypedValueParser for WordParser<T> {
+    type Value = T;
+
+    fn parse_ref(
+        &self,
+        cmd: &clap::Command,
+        arg: Option<&clap::Arg>,
+        value: &std::ffi::OsStr,
+    ) -> Result<T, clap::Error> {
+        clap::builder::StringValueParser::new()
+            .try_map(|s| s.parse::<T>())
+            .parse_ref(cmd, arg, value)
+    }
+
+    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
+        Some(Box::new(T::NAMES.iter().map(clap::builder::PossibleValue::new)))
+    }
+}
+
 /// The bend flags shared by every command that solves.
 #[derive(Debug, Clone, clap::Args)]
 pub struct BendFlags {
@@ -147,19 +183,21 @@ pub struct BendFlags {
     #[arg(long, value_name = "V", allow_negative_numbers = true)]
     pub v_max: Option<f32>,
     /// Where motion is measured: `world` (default), or `root` (as on a treadmill).
-    #[arg(long, value_name = "SPACE")]
-    pub motion_space: Option<MotionSpaceArg>,
+    #[arg(long, value_name = "SPACE", value_parser = words::<MotionSpace>())]
+    pub motion_space: Option<MotionSpace>,
     /// Measure motion from the previous frame, as a game must.
     #[arg(long)]
     pub causal: bool,
-    /// Smoothing over frames (default: the rig's, normally `paper`).
-    #[arg(long)]
-    pub smoothing: Option<SmoothingArg>,
+    /// Smoothing over frames (default: the rig's, normally `paper`): `none`, `paper`,
+    /// `gaussian` (sigma 1.5 frames) or `gaussian:SIGMA` (in frames), `spring` (a 40 ms
+    /// half-life) or `spring:HALF_LIFE_S` (in seconds).
+    #[arg(long, value_parser = words::<Smoothing>())]
+    pub smoothing: Option<Smoothing>,
     /// The interpolation curve: `paper` (default), `sin2`, `smoothstep`, or `table:FILE` (samples
     /// from 0 to 1 over the first half lobe, theta 0 to 45 degrees, as numbers separated by
     /// commas or white space; the first must be 0).
-    #[arg(long, value_parser = parse_curve, value_name = "CURVE")]
-    pub curve: Option<CurveArg>,
+    #[arg(long, value_name = "CURVE")]
+    pub curve: Option<CurveFlag>,
     /// Blend a hinge into its hyperextended pair over DEG degrees before its limit, instead of
     /// the paper's hard switch at the limit.
     #[arg(long, value_name = "DEG")]
@@ -175,55 +213,37 @@ pub struct BendFlags {
     pub bend_torso: bool,
 }
 
-/// `--motion-space` values.
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-pub enum MotionSpaceArg {
-    /// World space.
-    World,
-    /// Relative to the root bone.
-    Root,
-}
-
-/// `--smoothing` values.
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-pub enum SmoothingArg {
-    /// Raw bends.
-    None,
-    /// The paper's rule.
-    Paper,
-    /// A Gaussian window (sigma 1.5 frames).
-    Gaussian,
-    /// A critically damped spring (40 ms half-life).
-    Spring,
-}
-
-/// `--curve` values.
+/// `--curve`: a curve by its word, or `table:FILE`, a table read from a file once the flags
+/// are checked (the file is the command line's business, not the model's).
 #[derive(Debug, Clone)]
-pub enum CurveArg {
-    /// A curve by name.
-    Named(toonbend::Curve),
+pub enum CurveFlag {
+    /// A curve by its word.
+    Named(Curve),
     /// A table read from a file.
-    Table(std::path::PathBuf),
+    Table(PathBuf),
 }
 
-fn parse_curve(s: &str) -> Result<CurveArg, String> {
-    match s {
-        "paper" => Ok(CurveArg::Named(toonbend::Curve::Paper)),
-        "sin2" => Ok(CurveArg::Named(toonbend::Curve::Sin2)),
-        "smoothstep" => Ok(CurveArg::Named(toonbend::Curve::Smoothstep)),
-        _ => match s.strip_prefix("table:") {
-            Some(file) if !file.is_empty() => Ok(CurveArg::Table(file.into())),
-            _ => Err("expected paper, sin2, smoothstep or table:FILE".into()),
-        },
+impl std::str::FromStr for CurveFlag {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<CurveFlag, String> {
+        match s.strip_prefix("table:") {
+            Some("") => Err("table:FILE needs a file name".into()),
+            Some(file) => Ok(CurveFlag::Table(file.into())),
+            None => s
+                .parse()
+                .map(CurveFlag::Named)
+                .map_err(|e| format!("{e}, or table:FILE")),
+        }
     }
 }
 
-impl CurveArg {
+impl CurveFlag {
     /// The curve, reading a table file if one is named.
-    pub fn curve(&self) -> anyhow::Result<toonbend::Curve> {
+    pub fn curve(&self) -> anyhow::Result<Curve> {
         match self {
-            CurveArg::Named(c) => Ok(*c),
-            CurveArg::Table(path) => {
+            CurveFlag::Named(c) => Ok(*c),
+            CurveFlag::Table(path) => {
                 let shown = path.display();
                 let text = std::fs::read_to_string(path)
                     .map_err(|e| bad_input(format!("{shown}: cannot read: {e}")))?;
@@ -239,7 +259,7 @@ impl CurveArg {
                     samples.push(v);
                 }
                 toonbend::bend::CurveTable::new(&samples)
-                    .map(toonbend::Curve::Table)
+                    .map(Curve::Table)
                     .map_err(|e| bad_input(format!("{shown}: {e}")))
             }
         }
@@ -247,8 +267,8 @@ impl CurveArg {
 }
 
 impl BendFlags {
-    /// The solve options these flags ask for, checked.
-    pub fn options(&self) -> anyhow::Result<toonbend::SolveOptions> {
+    /// The bend settings these flags replace, checked (a curve table is read here).
+    pub fn tuning(&self) -> anyhow::Result<BendTuning> {
         if let Some(b) = self.b_max
             && !(b.is_finite() && (0.0..=180.0).contains(&b))
         {
@@ -270,22 +290,21 @@ impl BendFlags {
                 "--hyper-blend must be above 0 and at most 90 degrees, found {h}"
             )));
         }
-        Ok(toonbend::SolveOptions {
+        Ok(BendTuning {
             b_max: self.b_max.map(f32::to_radians),
             v_max: self.v_max,
-            motion_space: self.motion_space.map(|m| match m {
-                MotionSpaceArg::World => toonbend::MotionSpace::World,
-                MotionSpaceArg::Root => toonbend::MotionSpace::Root,
-            }),
-            smoothing: self.smoothing.map(|s| match s {
-                SmoothingArg::None => toonbend::Smoothing::None,
-                SmoothingArg::Paper => toonbend::Smoothing::Paper,
-                SmoothingArg::Gaussian => toonbend::Smoothing::GAUSSIAN,
-                SmoothingArg::Spring => toonbend::Smoothing::SPRING,
-            }),
-            curve: self.curve.as_ref().map(CurveArg::curve).transpose()?,
-            causal: self.causal,
+            curve: self.curve.as_ref().map(CurveFlag::curve).transpose()?,
+            motion_space: self.motion_space,
             hyper_blend: self.hyper_blend.map(f32::to_radians),
+        })
+    }
+
+    /// The solve options these flags ask for, checked.
+    pub fn options(&self) -> anyhow::Result<SolveOptions> {
+        Ok(SolveOptions {
+            tuning: self.tuning()?,
+            smoothing: self.smoothing,
+            causal: self.causal,
             straight: false,
             sbend: self.sbend,
             bend_torso: self.bend_torso,

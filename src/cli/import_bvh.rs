@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use toonbend::bvh::{Bvh, ImportOptions, Plane, import};
 use toonbend::{Limits, Rig};
 
-use super::common::bad_input;
+use super::common::{bad_input, words};
 
 /// `toonbend import-bvh FILE.bvh -o RIG.json`.
 #[derive(Debug, clap::Args)]
@@ -19,8 +19,8 @@ pub struct ImportBvhArgs {
     output: PathBuf,
     /// The plane to draw in: `sagittal` (side view: +Z forward, +Y up), `frontal` (front
     /// view: +X across), or `auto` (the side view about the root's direction of travel).
-    #[arg(long, default_value = "sagittal")]
-    plane: PlaneArg,
+    #[arg(long, default_value = "sagittal", value_parser = words::<Plane>())]
+    plane: Plane,
     /// Frames per second of the clip written (the capture is resampled).
     #[arg(long, default_value_t = 24.0, value_name = "N")]
     fps: f32,
@@ -39,13 +39,6 @@ pub struct ImportBvhArgs {
     force: bool,
 }
 
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-enum PlaneArg {
-    Sagittal,
-    Frontal,
-    Auto,
-}
-
 pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
     let shown = a.bvh.display().to_string();
     if a.output.exists() && !a.force {
@@ -57,11 +50,7 @@ pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
     let text = read_text(&a.bvh)?;
     let bvh = Bvh::parse(&text).map_err(|e| bad_input(format!("{shown}: {e}")))?;
     let options = ImportOptions {
-        plane: match a.plane {
-            PlaneArg::Sagittal => Plane::Sagittal,
-            PlaneArg::Frontal => Plane::Frontal,
-            PlaneArg::Auto => Plane::Auto,
-        },
+        plane: a.plane,
         fps: a.fps,
         scale: a.scale,
         first_frame: a.first_frame,

@@ -132,19 +132,12 @@ pub(super) struct LookArgs {
     #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = super::output::parse_size)]
     size: Size,
     /// Camera: `auto` (follow a travelling root, else fit), `fit`, or `follow`.
-    #[arg(long, value_name = "MODE", default_value = "auto")]
-    framing: FramingArg,
+    #[arg(long, value_name = "MODE", default_value = "auto", value_parser = super::common::words::<Framing>())]
+    framing: Framing,
     #[command(flatten)]
     bend: BendFlags,
     #[command(flatten)]
     overlay: super::beyond::OverlayArgs,
-}
-
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-enum FramingArg {
-    Auto,
-    Fit,
-    Follow,
 }
 
 impl LookArgs {
@@ -158,11 +151,7 @@ impl LookArgs {
         let mut settings = RenderSettings {
             width: self.size.width,
             height: self.size.height,
-            framing: match self.framing {
-                FramingArg::Auto => Framing::Auto,
-                FramingArg::Fit => Framing::Fit,
-                FramingArg::Follow => Framing::Follow,
-            },
+            framing: self.framing,
             ..RenderSettings::default()
         };
         settings.check().map_err(|e| bad_input(format!("--size: {e}")))?;

@@ -143,10 +143,8 @@ pub fn bmax_sweep(
         if !(b.is_finite() && (0.0..=180.0).contains(&b)) {
             return Err(FigureError::BadAngle(b));
         }
-        let options = SolveOptions {
-            b_max: Some(b.to_radians()),
-            ..*base
-        };
+        let mut options = *base;
+        options.tuning.b_max = Some(b.to_radians());
         renderers.push(ClipRenderer::new(rig, clip, &options, &settings)?);
     }
     let first = FirstError::new();

@@ -9,7 +9,8 @@ use super::limits::{Limits, exceeded};
 use super::ranges::MAX_FPS;
 use crate::error::{Problem, RigError, nearest};
 use crate::format::{MotionSpaceFile, RigFile, SmoothingFile};
-use crate::rig2d::{Bone, BoneBend, BoneId, GlobalBend, MotionSpace, Smoothing};
+use crate::rig2d::{Bone, BoneBend, BoneId, GlobalBend, MotionSpace};
+use crate::smoothing::Smoothing;
 
 /// Bone names to ids, for lookups in linear time over a file.
 pub(super) struct BoneIndex<'a> {

@@ -71,7 +71,7 @@ pub enum RenderError {
     Encode(String),
 }
 
-/// Where the camera looks.
+/// Where the camera looks. Its words are `auto`, `fit` and `follow`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Framing {
     /// `Follow` when the root travels more than a quarter of the character's size over the
@@ -86,6 +86,9 @@ pub enum Framing {
     /// the ground's tick marks slide under it.
     Follow,
 }
+
+// The words of `--framing`.
+crate::words::words!(Framing, "framing", { Auto => "auto", Fit => "fit", Follow => "follow" });
 
 /// How a clip is drawn. `Default` gives the values written on each field.
 #[derive(Clone, Copy, Debug, PartialEq)]

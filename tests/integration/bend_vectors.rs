@@ -146,7 +146,7 @@ fn check_smoothing(cases: &[Value]) -> (usize, Vec<String>) {
             .map(|v| num(v, "expect"))
             .collect();
         let looping = case["looping"].as_bool().expect("looping");
-        let got = bend::smooth_paper(&input, looping);
+        let got = toonbend::smoothing::smooth_paper(&input, looping);
         let ok = got.len() == want.len()
             && got
                 .iter()

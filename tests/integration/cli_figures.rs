@@ -4,7 +4,7 @@ use std::path::Path;
 
 use tiny_skia::Pixmap;
 use toonbend::render::{ClipRenderer, RenderSettings};
-use toonbend::{Rig, SolveOptions};
+use toonbend::{BendTuning, Rig, SolveOptions};
 
 use crate::support::{root, scratch, toonbend};
 
@@ -127,7 +127,10 @@ fn a_larger_b_max_moves_more_of_the_picture() {
     let settings = RenderSettings::cell(200, 260);
     let frame = |b_max: f32| {
         let options = SolveOptions {
-            b_max: Some(b_max.to_radians()),
+            tuning: BendTuning {
+                b_max: Some(b_max.to_radians()),
+                ..BendTuning::default()
+            },
             ..SolveOptions::default()
         };
         ClipRenderer::new(&rig, walk, &options, &settings)

@@ -3,7 +3,7 @@
 
 use tiny_skia::Point;
 use toonbend::render::{ClipRenderer, Framing, RenderSettings};
-use toonbend::{Rig, SolveOptions};
+use toonbend::{BendTuning, Rig, SolveOptions};
 
 use crate::support::root;
 
@@ -26,7 +26,10 @@ fn straight_and_bent_share_the_view_on_every_frame() {
         let bent = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).unwrap();
         let options = SolveOptions {
             straight: true,
-            b_max: Some(0.3),
+            tuning: BendTuning {
+                b_max: Some(0.3),
+                ..BendTuning::default()
+            },
             ..SolveOptions::default()
         };
         let straight = ClipRenderer::new(&rig, clip, &options, &settings).unwrap();

@@ -1,7 +1,7 @@
 //! The hyperextension blend: an option that fades a hinge into its pair's one arc before the
 //! limit, leaving the paper's hard switch as the default.
 
-use toonbend::{ClipBends, Rig, SolveOptions};
+use toonbend::{BendTuning, ClipBends, Rig, SolveOptions};
 
 use crate::support::root;
 
@@ -28,7 +28,10 @@ fn the_blend_rises_toward_the_limit_and_keeps_the_switch() {
     let walk = rig.clip_id("walk").unwrap();
     let plain = ClipBends::solve(&rig, walk, &SolveOptions::default());
     let options = SolveOptions {
-        hyper_blend: Some(12f32.to_radians()),
+        tuning: BendTuning {
+            hyper_blend: Some(12f32.to_radians()),
+            ..BendTuning::default()
+        },
         ..SolveOptions::default()
     };
     let blended = ClipBends::solve(&rig, walk, &options);
@@ -58,7 +61,10 @@ fn a_blended_deformer_lies_between_the_own_and_the_pair_arcs() {
     let rig = walker();
     let walk = rig.clip_id("walk").unwrap();
     let options = SolveOptions {
-        hyper_blend: Some(12f32.to_radians()),
+        tuning: BendTuning {
+            hyper_blend: Some(12f32.to_radians()),
+            ..BendTuning::default()
+        },
         ..SolveOptions::default()
     };
     let bends = ClipBends::solve(&rig, walk, &options);

@@ -3,8 +3,8 @@
 use glam::Vec2;
 use toonbend::solve::BoneFrame;
 use toonbend::{
-    ClipBends, MotionSpace, Pose, RealtimeBender, RealtimeOptions, RealtimeSmoothing, Rig, Smoothing,
-    SolveOptions, sample,
+    BendTuning, ClipBends, MotionSpace, Pose, RealtimeBender, RealtimeOptions, Rig, Smoothing, SolveOptions,
+    sample,
 };
 
 use crate::support::root;
@@ -26,17 +26,22 @@ fn solve_clip(rig: &Rig, clip: &str, smoothing: Smoothing, space: MotionSpace) -
     let options = SolveOptions {
         causal: true,
         smoothing: Some(smoothing),
-        motion_space: Some(space),
+        tuning: BendTuning {
+            motion_space: Some(space),
+            ..BendTuning::default()
+        },
         ..SolveOptions::default()
     };
     ClipBends::solve(rig, rig.clip_id(clip).unwrap(), &options)
 }
 
-fn realtime(smoothing: RealtimeSmoothing, space: MotionSpace) -> RealtimeOptions {
+fn realtime(smoothing: Smoothing, space: MotionSpace) -> RealtimeOptions {
     RealtimeOptions {
         smoothing,
-        motion_space: Some(space),
-        ..RealtimeOptions::default()
+        tuning: BendTuning {
+            motion_space: Some(space),
+            ..BendTuning::default()
+        },
     }
 }
 
@@ -58,7 +63,7 @@ fn causal_ticks_at_a_constant_step_are_the_causal_clip_solve() {
     for clip in ["walk", "kick"] {
         for space in [MotionSpace::World, MotionSpace::Root] {
             let want = solve_clip(&rig, clip, Smoothing::None, space);
-            let mut bender = RealtimeBender::new(&rig, realtime(RealtimeSmoothing::None, space));
+            let mut bender = RealtimeBender::new(&rig, realtime(Smoothing::None, space));
             assert_eq!(bender.bones(), want.bones());
             let mut hyper = [0usize; 2];
             for (t, pose) in clip_poses(&rig, clip).iter().enumerate() {
@@ -84,7 +89,7 @@ fn causal_ticks_at_a_constant_step_are_the_causal_clip_solve() {
 #[test]
 fn joints_from_an_engine_give_the_same_bends_as_poses() {
     let rig = legs();
-    let options = realtime(RealtimeSmoothing::None, MotionSpace::World);
+    let options = realtime(Smoothing::None, MotionSpace::World);
     let (mut from_pose, mut from_joints) = (
         RealtimeBender::new(&rig, options),
         RealtimeBender::new(&rig, options),
@@ -113,7 +118,7 @@ fn the_speed_follows_the_real_time_step() {
     // The same two poses a longer time apart: the same direction, a lower speed.
     let rig = legs();
     let poses = clip_poses(&rig, "walk");
-    let options = realtime(RealtimeSmoothing::None, MotionSpace::World);
+    let options = realtime(Smoothing::None, MotionSpace::World);
     let solve = |dt: f32| {
         let mut bender = RealtimeBender::new(&rig, options);
         bender.update(&poses[3], 0.01);
@@ -136,7 +141,7 @@ fn the_speed_follows_the_real_time_step() {
 fn a_tick_without_time_measures_no_motion() {
     let rig = legs();
     let poses = clip_poses(&rig, "walk");
-    let mut bender = RealtimeBender::new(&rig, realtime(RealtimeSmoothing::None, MotionSpace::World));
+    let mut bender = RealtimeBender::new(&rig, realtime(Smoothing::None, MotionSpace::World));
     bender.update(&poses[2], 1.0 / 24.0);
     for dt in [0.0, -1.0, f32::NAN] {
         assert!(bender.update(&poses[3], dt).iter().all(|c| c.bend == 0.0));
@@ -162,7 +167,7 @@ fn the_spring_at_a_constant_step_is_the_clip_spring() {
     let want = solve_clip(&rig, "kick", spring, MotionSpace::World);
     let mut bender = RealtimeBender::new(
         &rig,
-        realtime(RealtimeSmoothing::Spring { half_life: 0.05 }, MotionSpace::World),
+        realtime(Smoothing::Spring { half_life: 0.05 }, MotionSpace::World),
     );
     for (t, pose) in clip_poses(&rig, "kick").iter().enumerate() {
         let got = bender.update(pose, 1.0 / rig.fps()).to_vec();
@@ -186,8 +191,8 @@ fn the_spring_smooths_the_raw_bends() {
         }
         toonbend::BendStats::of(&series[poses.len()..], false)
     };
-    let raw = run(RealtimeSmoothing::None);
-    let spring = run(RealtimeSmoothing::Spring { half_life: 0.06 });
+    let raw = run(Smoothing::None);
+    let spring = run(Smoothing::Spring { half_life: 0.06 });
     assert!(spring.max_jump < raw.max_jump, "{spring:?} vs {raw:?}");
     assert!(spring.sign_flips <= raw.sign_flips, "{spring:?} vs {raw:?}");
 }
@@ -197,10 +202,7 @@ fn the_paper_rule_one_tick_late_is_the_clip_paper_rule() {
     let rig = legs();
     for clip in ["walk", "kick"] {
         let want = solve_clip(&rig, clip, Smoothing::Paper, MotionSpace::World);
-        let mut bender = RealtimeBender::new(
-            &rig,
-            realtime(RealtimeSmoothing::PaperDelayed, MotionSpace::World),
-        );
+        let mut bender = RealtimeBender::new(&rig, realtime(Smoothing::Paper, MotionSpace::World));
         assert_eq!(bender.latency(), 1);
         let poses = clip_poses(&rig, clip);
         let frames = poses.len();
@@ -228,7 +230,7 @@ fn the_paper_rule_one_tick_late_is_the_clip_paper_rule() {
 #[test]
 fn deformers_bend_the_art_and_keep_the_joints() {
     let rig = legs();
-    let mut bender = RealtimeBender::new(&rig, realtime(RealtimeSmoothing::None, MotionSpace::World));
+    let mut bender = RealtimeBender::new(&rig, realtime(Smoothing::None, MotionSpace::World));
     assert!(bender.deformers(&rig).is_empty(), "nothing before the first tick");
     let thigh = rig.bone_id("thigh").unwrap();
     let mut bowed = 0;

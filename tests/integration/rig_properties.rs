@@ -5,7 +5,7 @@
 use glam::Vec2;
 use proptest::prelude::*;
 use serde_json::{Value, json};
-use toonbend::{ClipBends, Curve, MotionSpace, Rig, Smoothing, SolveOptions};
+use toonbend::{BendTuning, ClipBends, Curve, MotionSpace, Rig, Smoothing, SolveOptions};
 
 /// A number spread over orders of magnitude: `10^e` for `e` in `lo..hi`.
 fn log_uniform(lo: f32, hi: f32) -> impl Strategy<Value = f32> {
@@ -173,11 +173,14 @@ fn options() -> impl Strategy<Value = SolveOptions> {
     )
         .prop_map(
             |(causal, smoothing, curve, motion_space, b_max, v_max)| SolveOptions {
-                b_max,
-                v_max,
-                motion_space,
+                tuning: BendTuning {
+                    b_max,
+                    v_max,
+                    curve,
+                    motion_space,
+                    ..BendTuning::default()
+                },
                 smoothing,
-                curve,
                 causal,
                 ..SolveOptions::default()
             },
@@ -212,6 +215,7 @@ proptest! {
                     rig.bone(c).bend().is_some_and(|s| s.hinge_limit.is_some())
                 });
                 let b_max = options
+                    .tuning
                     .b_max
                     .unwrap_or_else(|| hinged.fold(own(b), |m, &c| m.max(own(c))));
                 prop_assert!(cell.bend.abs() <= b_max + 1e-5, "{} > {b_max}", cell.bend);

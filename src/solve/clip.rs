@@ -1,0 +1,198 @@
+//! A whole clip's bends: every frame through the frame rule, then smoothing, then the keyed
+//! manual overrides, in the order of `docs/bend-math.md`.
+
+use crate::anim::{self, Pose};
+use crate::bend;
+use crate::rig2d::{BendOverride, BoneId, ClipId, Rig};
+
+use super::frame_rule::{FrameSolver, into_motion_space};
+use super::{BoneDeform, BoneFrame, Shaping, SolveOptions, deformers_into};
+
+/// The solved bends of one clip: every bendable bone on every frame `0..frames`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClipBends {
+    clip: ClipId,
+    frames: usize,
+    bones: Vec<BoneId>,
+    column: Vec<Option<usize>>,
+    data: Vec<BoneFrame>,
+    shaping: Shaping,
+}
+
+impl ClipBends {
+    /// Solves `clip` of `rig` with `options`.
+    ///
+    /// It keeps three poses and one cell per frame and bendable bone: the loader bounds
+    /// frames x bones of every clip by [`Limits::max_bone_frames`](crate::Limits), so any
+    /// loaded rig solves within it. Every bend is finite and at most [`bend::MAX_BEND`].
+    #[must_use]
+    pub fn solve(rig: &Rig, clip: ClipId, options: &SolveOptions) -> ClipBends {
+        let c = rig.clip(clip);
+        let frames = c.frames() as usize;
+        let looping = c.looping();
+        let space = options.tuning.motion_space_of(rig);
+        let solver = FrameSolver::new(rig, &options.tuning);
+        let nb = solver.bones().len();
+
+        // Poses in the chosen motion space, three at a time (frames t-1, t, t+1): memory
+        // stays one rig's worth whatever the clip's length.
+        let sample = |t: i64, out: &mut Pose| {
+            anim::sample_into(rig, Some(clip), t as f32, out);
+            into_motion_space(out, space);
+        };
+        let (mut before, mut current, mut after) = (Pose::default(), Pose::default(), Pose::default());
+        sample(-1, &mut before);
+        sample(0, &mut current);
+
+        // frames x bendable bones is within the rig's `max_bone_frames`, checked on loading.
+        let mut data = vec![BoneFrame::STILL; frames * nb];
+        for t in 0..frames as i64 {
+            sample(t + 1, &mut after);
+            // The other sampled frame, and whether it comes after (forward difference).
+            let other = if options.causal {
+                (looping || t > 0).then_some((&before, false))
+            } else if looping || t + 1 < frames as i64 {
+                Some((&after, true))
+            } else if t > 0 {
+                Some((&before, false))
+            } else {
+                None
+            };
+            let row = t as usize * nb;
+            solver.solve_frame(&current, other, rig.fps(), &mut data[row..row + nb]);
+            // Move the window on: t-1 <- t <- t+1.
+            std::mem::swap(&mut before, &mut current);
+            std::mem::swap(&mut current, &mut after);
+        }
+
+        if options.straight {
+            for cell in &mut data {
+                cell.bend = 0.0;
+                if let Some(pair) = &mut cell.pair_blend {
+                    pair.bend = 0.0;
+                }
+            }
+        }
+        let smoothing = options.smoothing.unwrap_or(rig.global_bend().smoothing);
+        let mut series = vec![0.0f32; frames];
+        let mut smoothed = vec![0.0f32; frames];
+        for k in 0..nb {
+            for t in 0..frames {
+                series[t] = data[t * nb + k].bend;
+            }
+            smoothing.smooth_clip(&series, looping, rig.fps(), &mut smoothed);
+            for t in 0..frames {
+                data[t * nb + k].bend = smoothed[t];
+            }
+        }
+        let bones = solver.bones().to_vec();
+        if !options.straight {
+            for (k, &b) in bones.iter().enumerate() {
+                let o = c.bend_override(b);
+                if o.is_empty() {
+                    continue;
+                }
+                for t in 0..frames {
+                    let cell = &mut data[t * nb + k];
+                    cell.bend = apply_override(o, cell.bend, t as f32, c.frames() as f32, looping);
+                }
+            }
+        }
+        for row in data.chunks_mut(nb.max(1)) {
+            solver.share_pair_bends(row);
+        }
+        // What is drawn: within the arc's range (overrides may add past it), never NaN (the
+        // options come from the API unchecked).
+        for cell in &mut data {
+            cell.bend = if cell.bend.is_nan() {
+                0.0
+            } else {
+                cell.bend.clamp(-bend::MAX_BEND, bend::MAX_BEND)
+            };
+        }
+        ClipBends {
+            clip,
+            frames,
+            bones,
+            column: solver.column().to_vec(),
+            data,
+            shaping: Shaping::of(options),
+        }
+    }
+
+    /// The shapes beyond the paper's arcs that [`ClipBends::deformers_into`] applies.
+    #[must_use]
+    pub fn shaping(&self) -> Shaping {
+        self.shaping
+    }
+
+    /// The clip solved.
+    #[must_use]
+    pub fn clip(&self) -> ClipId {
+        self.clip
+    }
+
+    /// Frames solved: the clip's length.
+    #[must_use]
+    pub fn frames(&self) -> usize {
+        self.frames
+    }
+
+    /// The bendable bones, parents first.
+    #[must_use]
+    pub fn bones(&self) -> &[BoneId] {
+        &self.bones
+    }
+
+    /// One bone on one frame (`None` for a bone that does not bend or a frame out of range).
+    #[must_use]
+    pub fn get(&self, frame: usize, bone: BoneId) -> Option<&BoneFrame> {
+        let k = (*self.column.get(bone.index())?)?;
+        (frame < self.frames).then(|| &self.data[frame * self.bones.len() + k])
+    }
+
+    /// The drawn bend of a bone on a frame; 0 for a bone that does not bend.
+    #[must_use]
+    pub fn bend(&self, frame: usize, bone: BoneId) -> f32 {
+        self.get(frame, bone).map_or(0.0, |c| c.bend)
+    }
+
+    /// One bone's drawn bends over the clip.
+    #[must_use]
+    pub fn series(&self, bone: BoneId) -> Vec<f32> {
+        (0..self.frames).map(|t| self.bend(t, bone)).collect()
+    }
+
+    /// How each bone's art is carried on `frame`, given the pose of that frame in world space.
+    #[must_use]
+    pub fn deformers(&self, rig: &Rig, pose: &Pose, frame: usize) -> Vec<BoneDeform> {
+        let mut out = Vec::with_capacity(pose.bones.len());
+        self.deformers_into(rig, pose, frame, &mut out);
+        out
+    }
+
+    /// [`ClipBends::deformers`] into a caller-owned vector, with the clip's [`Shaping`].
+    pub fn deformers_into(&self, rig: &Rig, pose: &Pose, frame: usize, out: &mut Vec<BoneDeform>) {
+        let cell = |b| self.get(frame, b).copied();
+        deformers_into(rig, pose, cell, out);
+        self.shaping.apply(rig, pose, cell, out);
+    }
+}
+
+fn apply_override(o: &BendOverride, bend: f32, t: f32, frames: f32, looping: bool) -> f32 {
+    let mut b = bend;
+    if let (Some(first), Some(last)) = (o.replace.first(), o.replace.last())
+        && t >= first.frame
+        && t <= last.frame
+        && let Some(r) = anim::evaluate(&o.replace, t, frames, false)
+    {
+        b = r;
+    }
+    if let Some(s) = anim::evaluate(&o.scale, t, frames, looping) {
+        b *= s;
+    }
+    if let Some(a) = anim::evaluate(&o.add, t, frames, looping) {
+        b += a;
+    }
+    b
+}

@@ -1,0 +1,126 @@
+//! How each bone's art is carried on a frame: the deformer built from its bend, its arc or its
+//! hyperextended pair's, and the blend of a hinge nearing its limit.
+
+use glam::Vec2;
+
+use crate::anim::{BonePose, Pose};
+use crate::bend::{ArcFrame, BoneArc};
+use crate::rig2d::{BoneId, Rig};
+use crate::sbend::CurveSpan;
+
+use super::BoneFrame;
+use super::frame_rule::hinge_parent;
+
+/// Builds each bone's deformer from its bend on one frame (see [`BoneDeform`]).
+///
+/// `cell(bone)` gives the bone's solved frame, or `None` for a bone that does not bend.
+pub fn deformers_into(
+    rig: &Rig,
+    pose: &Pose,
+    cell: impl Fn(BoneId) -> Option<BoneFrame>,
+    out: &mut Vec<BoneDeform>,
+) {
+    out.clear();
+    for b in rig.bone_ids() {
+        let bp = *pose.bone(b);
+        let front = rig.bone(b).bend().map_or(1.0, |s| s.front);
+        let here = cell(b);
+        out.push(BoneDeform {
+            pose: bp,
+            arc: BoneArc::new(bp.start, bp.end, front, here.map_or(0.0, |c| c.bend)),
+            blend: None,
+            span: None,
+        });
+    }
+    // A hyperextended pair is carried on one arc from the parent's start to the child's end,
+    // with the child's bend.
+    for b in rig.bone_ids() {
+        let Some(c) = cell(b) else { continue };
+        if !c.hyperextended {
+            continue;
+        }
+        let Some((p, _)) = hinge_parent(rig, b) else {
+            continue;
+        };
+        let front = rig.bone(b).bend().map_or(1.0, |s| s.front);
+        let arc = BoneArc::new(pose.bone(p).start, pose.bone(b).end, front, c.bend);
+        out[b.index()].arc = arc;
+        out[p.index()].arc = arc;
+    }
+    // A hinge nearing its limit: the pair's arc blended into both bones' own.
+    for b in rig.bone_ids() {
+        let Some(BoneFrame {
+            pair_blend: Some(pair),
+            hyperextended: false,
+            ..
+        }) = cell(b)
+        else {
+            continue;
+        };
+        let Some((p, _)) = hinge_parent(rig, b) else {
+            continue;
+        };
+        let front = rig.bone(b).bend().map_or(1.0, |s| s.front);
+        let arc = BoneArc::new(pose.bone(p).start, pose.bone(b).end, front, pair.bend);
+        out[b.index()].blend = Some((arc, pair.weight));
+        out[p.index()].blend = Some((arc, pair.weight));
+    }
+}
+
+/// How one bone's art is carried on a frame: rigidly by its pose, then bent on its arc.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoneDeform {
+    /// The bone's pose.
+    pub pose: BonePose,
+    /// The arc its art follows (its own, or its hyperextended pair's).
+    pub arc: BoneArc,
+    /// With a hyperextension blend: the pair's arc and its weight, mixed with `arc`.
+    pub blend: Option<(BoneArc, f32)>,
+    /// With S-bends ([`SolveOptions::sbend`]): the curve the art follows instead of `arc`,
+    /// through the same joints; `arc` still gives the chord that local points are read off.
+    pub span: Option<CurveSpan>,
+}
+
+impl BoneDeform {
+    /// Maps a bone-local point (x along the bone, y across, setup units) to world, bent.
+    #[must_use]
+    pub fn map(&self, local: Vec2) -> Vec2 {
+        self.map_frame(local).point
+    }
+
+    /// As [`BoneDeform::map`], with the arc's tangent and normal at the point.
+    #[must_use]
+    pub fn map_frame(&self, local: Vec2) -> ArcFrame {
+        let straight = self.pose.to_world(local);
+        let own = match &self.span {
+            None => self.arc.frame_of_world(straight),
+            Some(span) => {
+                let d = straight - self.arc.point(0.0, 0.0);
+                span.frame(d.dot(self.arc.axis()), d.dot(self.arc.normal()))
+            }
+        };
+        match self.blend {
+            None => own,
+            Some((pair, w)) => {
+                let other = pair.frame_of_world(straight);
+                let mix = |a: Vec2, b: Vec2| a.lerp(b, w).normalize_or(a);
+                ArcFrame {
+                    point: own.point.lerp(other.point, w),
+                    tangent: mix(own.tangent, other.tangent),
+                    normal: mix(own.normal, other.normal),
+                }
+            }
+        }
+    }
+}
+
+impl BoneArc {
+    /// Bends a point given in world space on the straight bone: its `(u, v)` are read off the
+    /// chord, then mapped onto the arc.
+    #[must_use]
+    pub fn frame_of_world(&self, straight: Vec2) -> ArcFrame {
+        let j1 = self.point(0.0, 0.0);
+        let d = straight - j1;
+        self.frame(d.dot(self.axis()), d.dot(self.normal()))
+    }
+}

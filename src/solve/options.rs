@@ -1,0 +1,77 @@
+//! What a caller changes about a solve: the bend settings that a clip's solve and the
+//! real-time bender share ([`BendTuning`]), and the options of a clip's solve
+//! ([`SolveOptions`]).
+
+use crate::bend::{BendParams, Curve};
+use crate::rig2d::{BoneBend, MotionSpace, Rig};
+use crate::smoothing::Smoothing;
+
+/// Replacements for the rig's bend settings, the same for a clip's solve
+/// ([`SolveOptions::tuning`]) and for the real-time bender
+/// ([`RealtimeOptions::tuning`](crate::RealtimeOptions::tuning)). `Default` keeps the rig's.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BendTuning {
+    /// Replaces every bone's `b_max` (radians); `Some(0.0)` draws the animation straight.
+    pub b_max: Option<f32>,
+    /// Replaces every bone's `v_max` (rig units per second).
+    pub v_max: Option<f32>,
+    /// Replaces the rig's interpolation curve.
+    pub curve: Option<Curve>,
+    /// Replaces the rig's motion space.
+    pub motion_space: Option<MotionSpace>,
+    /// Blends a hinge into its hyperextended pair over this many radians before the limit,
+    /// instead of the paper's hard switch at the limit. `None`: the paper's switch.
+    pub hyper_blend: Option<f32>,
+}
+
+impl BendTuning {
+    /// The curve: this one's, or the rig's.
+    #[must_use]
+    pub fn curve_of(&self, rig: &Rig) -> Curve {
+        self.curve.unwrap_or(rig.global_bend().curve)
+    }
+
+    /// The motion space: this one's, or the rig's.
+    #[must_use]
+    pub fn motion_space_of(&self, rig: &Rig) -> MotionSpace {
+        self.motion_space.unwrap_or(rig.global_bend().motion_space)
+    }
+
+    /// The parameters of one bendable bone of `rig`, with its settings `bone`, at the rig's
+    /// frame rate.
+    #[must_use]
+    pub fn params(&self, rig: &Rig, bone: &BoneBend) -> BendParams {
+        BendParams {
+            b_max: self.b_max.unwrap_or(bone.b_max),
+            v_max: self.v_max.unwrap_or(bone.v_max),
+            alpha: bone.alpha,
+            child_bias: bone.child_bias,
+            front: bone.front,
+            fps: rig.fps(),
+            curve: self.curve_of(rig),
+        }
+    }
+}
+
+/// Choices that change a clip's solve from the rig's own settings. `Default` keeps the rig's.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SolveOptions {
+    /// The bend settings replaced (`b_max`, `v_max`, the curve, the motion space, the
+    /// hyperextension blend).
+    pub tuning: BendTuning,
+    /// Replaces the rig's smoothing.
+    pub smoothing: Option<Smoothing>,
+    /// Measure motion from the previous frame (`t-1 -> t`) on every frame, as a game must.
+    pub causal: bool,
+    /// Every bend 0: the same animation, unbent.
+    pub straight: bool,
+    /// Draws each limb chain (a bendable bone whose child bends) as one S- or C-shaped curve
+    /// with one tangent at the middle joint, shaped by the bones' bends (see
+    /// [`Shaping`](super::Shaping)). Changes what is drawn, not the bends. `false`: the
+    /// paper's one arc per bone.
+    pub sbend: bool,
+    /// Bends the spine's bones (all but the top one) along the line of action of each frame
+    /// (see [`bend_torso`](super::bend_torso)). `false`: the spine drawn rigid, as in the
+    /// paper.
+    pub bend_torso: bool,
+}
