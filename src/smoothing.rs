@@ -3,14 +3,21 @@
 //! where it can do without the future, its causal step ([`Smoothing::causal`], what the
 //! [`RealtimeBender`] runs).
 //!
-//! Every mode is one variant of [`Smoothing`]; its two forms sit together below, and three
-//! matches with no catch-all arm tie them to the enum: [`Smoothing::smooth_clip`],
-//! [`Smoothing::causal`] and [`Smoothing`]'s words (`FromStr`, `Display`, [`Named::NAMES`]).
-//! A new mode is a variant, its arm in each of them (a [`CausalStep`] of its own, or
-//! [`NotCausal`]), and its word; the rig file names a mode only once the file form
-//! (`SmoothingFile` in `format.rs`) lists it too.
+//! Every mode is one variant of [`Smoothing`], and its two forms sit together below. A new
+//! mode is, all in this file:
+//! - its variant, with its parameter;
+//! - its whole-clip form, an arm of [`Smoothing::smooth_clip`];
+//! - its causal step, an arm of [`Smoothing::causal`] with a state of its own in the private
+//!   `CausalStep` (and its arms in [`CausalSmoother`]'s methods), or [`NotCausal`] there when
+//!   it must see the future;
+//! - its word, in [`Named::NAMES`], `FromStr` and `Display`.
 //!
-//! Depends on nothing above [`crate::bend`].
+//! Every match on the variants (all but `FromStr`'s, which matches words) has no catch-all
+//! arm, so the compiler names each place a new variant is missing from; the tests read every
+//! word of `NAMES` back. For the rig file to name it too, the file form (`SmoothingFile` in
+//! `format.rs`) and the loader's match (`load/skeleton.rs`) take its word.
+//!
+//! Depends on [`crate::words`] alone (itself on [`crate::bend`]): nothing above the math.
 //!
 //! [`ClipBends::solve`]: crate::ClipBends::solve
 //! [`RealtimeBender`]: crate::RealtimeBender

@@ -14,8 +14,7 @@ use crate::format::{
 };
 use crate::load::Limits;
 
-/// The plane a capture is drawn in. The capture's up is +Y (as in CMU and Mixamo files). Its
-/// words are `sagittal`, `frontal` and `auto`.
+/// The plane a capture is drawn in. The capture's up is +Y (as in CMU and Mixamo files).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum Plane {
     /// The side view: forward (+Z, the CMU walks' direction of travel) drawn as +x, up as +y.

@@ -71,7 +71,7 @@ pub enum RenderError {
     Encode(String),
 }
 
-/// Where the camera looks. Its words are `auto`, `fit` and `follow`.
+/// Where the camera looks.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Framing {
     /// `Follow` when the root travels more than a quarter of the character's size over the

@@ -76,7 +76,7 @@ pub struct BoneDeform {
     pub arc: BoneArc,
     /// With a hyperextension blend: the pair's arc and its weight, mixed with `arc`.
     pub blend: Option<(BoneArc, f32)>,
-    /// With S-bends ([`SolveOptions::sbend`]): the curve the art follows instead of `arc`,
+    /// With S-bends ([`SolveOptions::sbend`](super::SolveOptions::sbend)): the curve the art follows instead of `arc`,
     /// through the same joints; `arc` still gives the chord that local points are read off.
     pub span: Option<CurveSpan>,
 }

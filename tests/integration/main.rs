@@ -49,3 +49,4 @@ mod schema;
 #[cfg(feature = "render")]
 mod stage;
 mod support;
+mod words;

@@ -257,3 +257,74 @@ fn deformers_bend_the_art_and_keep_the_joints() {
     }
     assert!(bowed > 3);
 }
+
+#[test]
+fn the_gaussian_looks_ahead_and_is_refused() {
+    let rig = legs();
+    let err = RealtimeBender::try_new(&rig, realtime(Smoothing::GAUSSIAN, MotionSpace::World))
+        .expect_err("a Gaussian window needs the frames ahead");
+    assert_eq!(err.smoothing, Smoothing::GAUSSIAN);
+    assert!(err.to_string().contains("cannot run tick by tick"), "{err}");
+    for smoothing in [Smoothing::None, Smoothing::Paper, Smoothing::SPRING] {
+        let bender = RealtimeBender::try_new(&rig, realtime(smoothing, MotionSpace::World)).unwrap();
+        assert_eq!(
+            bender.latency(),
+            u32::from(smoothing == Smoothing::Paper),
+            "{smoothing}"
+        );
+    }
+}
+
+#[test]
+#[should_panic(expected = "gaussian:3 smoothing looks at frames ahead")]
+fn new_panics_on_a_smoothing_that_looks_ahead() {
+    let _ = RealtimeBender::new(
+        &legs(),
+        realtime(Smoothing::Gaussian { sigma: 3.0 }, MotionSpace::World),
+    );
+}
+
+#[test]
+fn the_hyperextension_blend_in_real_time_is_the_causal_clip_blend() {
+    let text = std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap();
+    let rig = Rig::from_json(&text).unwrap();
+    let tuning = BendTuning {
+        hyper_blend: Some(12f32.to_radians()),
+        ..BendTuning::default()
+    };
+    let options = SolveOptions {
+        causal: true,
+        smoothing: Some(Smoothing::None),
+        tuning,
+        ..SolveOptions::default()
+    };
+    let want = ClipBends::solve(&rig, rig.clip_id("walk").unwrap(), &options);
+    let mut bender = RealtimeBender::new(
+        &rig,
+        RealtimeOptions {
+            smoothing: Smoothing::None,
+            tuning,
+        },
+    );
+    let mut blended = 0;
+    for (t, pose) in clip_poses(&rig, "walk").iter().enumerate() {
+        let got = bender.update(pose, 1.0 / rig.fps()).to_vec();
+        if t == 0 {
+            continue;
+        }
+        for (k, &b) in want.bones().iter().enumerate() {
+            let w = want.get(t, b).unwrap();
+            assert_same(t, &got[k], w, rig.bone(b).name());
+            match (got[k].pair_blend, w.pair_blend) {
+                (None, None) => {}
+                (Some(g), Some(w)) => {
+                    assert!((g.weight - w.weight).abs() < 1e-5, "frame {t}: {g:?} vs {w:?}");
+                    assert!((g.bend - w.bend).abs() < 1e-5, "frame {t}: {g:?} vs {w:?}");
+                    blended += 1;
+                }
+                (g, w) => panic!("frame {t}, {}: {g:?} vs {w:?}", rig.bone(b).name()),
+            }
+        }
+    }
+    assert!(blended > 0, "some ticks of the walk come near a knee's limit");
+}
