@@ -27,6 +27,9 @@ pub enum Plane {
     Auto,
 }
 
+// The words of `import-bvh --plane`.
+crate::words::words!(Plane, "plane", { Sagittal => "sagittal", Frontal => "frontal", Auto => "auto" });
+
 /// Choices for [`import`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct ImportOptions {
