@@ -5,8 +5,11 @@ use crate::anim::{self, Pose};
 use crate::bend;
 use crate::rig2d::{BendOverride, BoneId, ClipId, Rig};
 
+use super::deform::{BoneDeform, deformers_into};
+use super::frame_rule::BoneFrame;
 use super::frame_rule::{FrameSolver, into_motion_space};
-use super::{BoneDeform, BoneFrame, Shaping, SolveOptions, deformers_into};
+use super::options::SolveOptions;
+use super::shape::Shaping;
 
 /// The solved bends of one clip: every bendable bone on every frame `0..frames`.
 #[derive(Clone, Debug, PartialEq)]

@@ -8,7 +8,7 @@ use crate::bend::{ArcFrame, BoneArc};
 use crate::rig2d::{BoneId, Rig};
 use crate::sbend::CurveSpan;
 
-use super::BoneFrame;
+use super::frame_rule::BoneFrame;
 use super::frame_rule::hinge_parent;
 
 /// Builds each bone's deformer from its bend on one frame (see [`BoneDeform`]).

@@ -9,7 +9,7 @@ use crate::anim::Pose;
 use crate::bend::{self, BendParams, BendSolution, BoneMotion};
 use crate::rig2d::{BoneId, MotionSpace, Rig};
 
-use super::BendTuning;
+use super::options::BendTuning;
 
 /// One bendable bone on one frame of a solved clip.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -9,7 +9,9 @@ use crate::line_of_action::{LineOfAction, line_from, spine_chain, support_weight
 use crate::rig2d::{BoneId, Rig};
 use crate::sbend::bone_span;
 
-use super::{BoneDeform, BoneFrame, SolveOptions};
+use super::deform::BoneDeform;
+use super::frame_rule::BoneFrame;
+use super::options::SolveOptions;
 
 /// Which shapes beyond the paper's arcs a frame's deformers get. `Default`: none.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
