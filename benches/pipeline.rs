@@ -12,7 +12,8 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use glam::Vec2;
 use toonbend::bench::limb_rig;
 use toonbend::bend::{self, BendParams, BoneMotion};
-use toonbend::render::{ClipRenderer, FrameScratch, FrameWorker, PngCompression, RenderSettings};
+use toonbend::encode::{PngCompression, PngFrameWorker};
+use toonbend::render::{ClipRenderer, FrameScratch, FrameWorker, RenderSettings};
 use toonbend::{ClipBends, Rig, SolveOptions};
 
 const WALKER: &str = include_str!("../examples/walk_cycle/walker.json");
@@ -79,23 +80,27 @@ fn raster_and_encode(c: &mut Criterion) {
     let rig = walker();
     let clip = rig.clip_id("walk").unwrap();
     let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings(1024)).unwrap();
-    let mut w = FrameWorker::new(&r).unwrap();
-    r.prepare(10, &mut w.scratch).unwrap();
+    let mut w = PngFrameWorker::new(&r, PngCompression::Fast).unwrap();
+    r.prepare(10, &mut w.frame.scratch).unwrap();
     let mut g = c.benchmark_group("frame_1024");
-    g.bench_function("prepare", |b| b.iter(|| r.prepare(10, &mut w.scratch).unwrap()));
+    g.bench_function("prepare", |b| {
+        b.iter(|| r.prepare(10, &mut w.frame.scratch).unwrap())
+    });
     g.bench_function("raster", |b| {
-        b.iter(|| r.paint(&w.scratch, &mut w.pixmap.as_mut()).unwrap())
+        b.iter(|| r.paint(&w.frame.scratch, &mut w.frame.pixmap.as_mut()).unwrap())
     });
     for (name, level) in [
         ("encode_fast", PngCompression::Fast),
-        ("encode_default", PngCompression::Balanced),
+        ("encode_default", PngCompression::Default),
     ] {
-        g.bench_function(name, |b| b.iter(|| w.encode(level).unwrap().len()));
+        w.png.compression = level;
+        g.bench_function(name, |b| b.iter(|| w.encode().unwrap().len()));
     }
+    w.png.compression = PngCompression::Fast;
     g.bench_function("whole", |b| {
         b.iter(|| {
             w.render(&r, 10).unwrap();
-            w.encode(PngCompression::Fast).unwrap().len()
+            w.encode().unwrap().len()
         })
     });
     g.finish();
@@ -116,7 +121,7 @@ fn growth(c: &mut Criterion) {
     let rig = walker();
     let clip = rig.clip_id("walk").unwrap();
     let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings(256)).unwrap();
-    let mut w = FrameWorker::new(&r).unwrap();
+    let mut w = PngFrameWorker::new(&r, PngCompression::Fast).unwrap();
     for frames in [8usize, 16, 32] {
         g.throughput(Throughput::Elements(frames as u64));
         g.bench_with_input(BenchmarkId::new("render_256px", frames), &frames, |b, &n| {
@@ -124,7 +129,7 @@ fn growth(c: &mut Criterion) {
                 (0..n)
                     .map(|t| {
                         w.render(&r, t).unwrap();
-                        w.encode(PngCompression::Fast).unwrap().len()
+                        w.encode().unwrap().len()
                     })
                     .sum::<usize>()
             })

@@ -7,7 +7,8 @@
 
 use std::path::PathBuf;
 
-use toonbend::figure::{SideBySide, encode_png};
+use toonbend::encode::{PngCompression, encode_png};
+use toonbend::figure::SideBySide;
 use toonbend::geom::SpeedLineSettings;
 use toonbend::render::{ClipRenderer, RenderSettings};
 use toonbend::{Rig, SolveOptions};
@@ -133,7 +134,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         let sheet = SideBySide::with_labels(CELL, CELL, p.labels[0], p.labels[1])?.compose(&left, &right)?;
         let path = dir.join(p.file);
-        std::fs::write(&path, encode_png(&sheet)?)?;
+        std::fs::write(&path, encode_png(&sheet, PngCompression::Default)?)?;
         eprintln!("wrote {}", path.display());
     }
     Ok(())

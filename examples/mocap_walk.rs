@@ -11,8 +11,9 @@
 
 use std::process::ExitCode;
 
+use toonbend::encode::{PngCompression, encode_png};
 use toonbend::figure::{SheetLayout, SheetStyle, compose_sheet};
-use toonbend::render::{ClipRenderer, Pixmap, PngCompression, RenderSettings, encode_png};
+use toonbend::render::{ClipRenderer, Pixmap, RenderSettings};
 use toonbend::{Rig, SolveOptions};
 
 const COLUMNS: usize = 8;
@@ -72,7 +73,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     if let Some(e) = failure {
         return Err(e.into());
     }
-    let png = encode_png(&sheet, PngCompression::High)?;
+    let png = encode_png(&sheet, PngCompression::Best)?;
     std::fs::write(out, &png).map_err(|e| format!("{out}: {e}"))?;
     println!("{out}: {}x{}, {} bytes", sheet.width(), sheet.height(), png.len());
     Ok(())

@@ -8,8 +8,9 @@ use std::time::{Duration, Instant};
 
 use crate::anim::{self, Pose};
 use crate::bend::{self, BendParams, BoneMotion};
+use crate::encode::{EncodeError, PngFrameWorker};
 use crate::realtime::{RealtimeBender, RealtimeOptions};
-use crate::render::{ClipRenderer, FrameWorker, PngCompression, RenderError, encode_png_into};
+use crate::render::{ClipRenderer, RenderError};
 use crate::rig2d::{ClipId, Rig};
 use crate::solve::{self, BoneFrame, ClipBends, FrameSolver, SolveOptions};
 
@@ -28,16 +29,28 @@ impl StageTimes {
     }
 }
 
-/// Renders `frame` with `worker` and encodes it into [`FrameWorker::png`], timing each stage.
+/// Why a timed frame failed: it did not render, or did not encode.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum TimedFrameError {
+    /// A stage of the renderer failed.
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    /// The PNG encoder failed.
+    #[error(transparent)]
+    Encode(#[from] EncodeError),
+}
+
+/// Renders `frame` with `worker` and encodes it into [`PngFrameWorker::png`] at the worker's
+/// compression, timing each stage.
 ///
 /// # Errors
-/// As [`ClipRenderer::render_with`] and [`encode_png_into`].
+/// As [`ClipRenderer::render_with`] and [`PngFrameWorker::encode`].
 pub fn timed_frame(
-    worker: &mut FrameWorker,
+    worker: &mut PngFrameWorker,
     renderer: &ClipRenderer<'_>,
     frame: usize,
-    compression: PngCompression,
-) -> Result<StageTimes, RenderError> {
+) -> Result<StageTimes, TimedFrameError> {
     let mut times = StageTimes::default();
     let mut clock = Instant::now();
     let mut lap = |i: usize| {
@@ -45,7 +58,7 @@ pub fn timed_frame(
         times.0[i] = now - clock;
         clock = now;
     };
-    let w = worker;
+    let w = &mut worker.frame;
     renderer.sample_into(frame, &mut w.scratch)?;
     lap(0);
     renderer.bend_into(&mut w.scratch);
@@ -54,10 +67,11 @@ pub fn timed_frame(
     lap(2);
     renderer.paint(&w.scratch, &mut w.pixmap.as_mut())?;
     lap(3);
-    encode_png_into(&w.pixmap, compression, &mut w.pixels, &mut w.png)?;
+    worker.encode()?;
     lap(4);
     Ok(times)
 }
+
 /// The median of `values` (the mean of the middle two for an even count); 0 when empty.
 #[must_use]
 pub fn median(values: &mut [f64]) -> f64 {
@@ -271,6 +285,7 @@ pub fn limb_rig(limbs: usize, frames: u32) -> Result<Rig, crate::RigError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::encode::{PngCompression, encode_png};
     use crate::render::RenderSettings;
 
     #[test]
@@ -307,12 +322,11 @@ mod tests {
             ..RenderSettings::default()
         };
         let renderer = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).unwrap();
-        let mut worker = FrameWorker::new(&renderer).unwrap();
-        let times = timed_frame(&mut worker, &renderer, 5, PngCompression::Fast).unwrap();
+        let mut worker = PngFrameWorker::new(&renderer, PngCompression::Fast).unwrap();
+        let times = timed_frame(&mut worker, &renderer, 5).unwrap();
         assert!(times.total() > Duration::ZERO);
-        let direct =
-            crate::render::encode_png(&renderer.frame_pixmap(5).unwrap(), PngCompression::Fast).unwrap();
-        assert_eq!(worker.png, direct);
+        let direct = encode_png(&renderer.frame_pixmap(5).unwrap(), PngCompression::Fast).unwrap();
+        assert_eq!(worker.png.bytes(), &direct[..]);
     }
 
     #[test]

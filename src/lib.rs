@@ -80,14 +80,19 @@
 //! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends),
 //!   drawn through [`SolveOptions::sbend`] and [`SolveOptions::bend_torso`] (see
 //!   [`solve::Shaping`]); with `render`, the line of action and speed lines as overlays.
-//! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), and `figure`
-//!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output),
-//!   and `export` (frames as SVG documents that overlay the PNG frames, or as JSON geometry).
-//!   `bench` holds what `toonbend bench` and the Criterion benches time.
+//! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), `encode`
+//!   (the one PNG encoder, and the frame sinks: a PNG directory, APNG, GIF with one palette
+//!   per animation) and `export` (frames as SVG documents that overlay the PNG frames, or as
+//!   JSON geometry). `bench` holds what `toonbend bench` and the Criterion benches time.
+//! - With the `figures` feature: `figure` (labels in a shipped font, the Figure 3, 8 and 9
+//!   layouts, side-by-side frames), drawn into pixmaps for `encode`.
 //!
 //! ## Features
-//! - `render` (default): stroke geometry, rasterizing, PNG/GIF encoding, figures.
-//! - `cli` (default): the `toonbend` binary; implies `render`.
+//! - `render` (default): stroke geometry, rasterizing, PNG, APNG and GIF encoding
+//!   (tiny-skia, kurbo, svgtypes, png, gif).
+//! - `figures` (default): the paper's figures, their labels and the Figure 8 plot (plotters,
+//!   ab_glyph, a font crate); implies `render`.
+//! - `cli` (default): the `toonbend` binary; implies `figures`.
 //! - `schema` (default): `schemars` derives, for the published JSON Schema.
 //!
 //! With `default-features = false` the crate is the rig model, the format, the bend math, the
@@ -112,10 +117,12 @@ pub mod anim;
 pub mod bench;
 pub mod bend;
 pub mod bvh;
+#[cfg(feature = "render")]
+pub mod encode;
 pub mod error;
 #[cfg(feature = "render")]
 pub mod export;
-#[cfg(feature = "render")]
+#[cfg(feature = "figures")]
 pub mod figure;
 pub mod format;
 #[cfg(feature = "render")]

@@ -5,7 +5,7 @@
 //!
 //! ```
 //! use toonbend::{Rig, SolveOptions};
-//! use toonbend::render::{ClipRenderer, RenderSettings, encode_png, PngCompression};
+//! use toonbend::render::{ClipRenderer, RenderSettings};
 //!
 //! let rig = Rig::from_json(r##"{
 //!   "format": "toonbend/1", "fps": 24,
@@ -22,20 +22,19 @@
 //! let settings = RenderSettings { width: 64, height: 64, ..RenderSettings::default() };
 //! let renderer = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings)?;
 //! let pixmap = renderer.frame_pixmap(3)?;
-//! let png = encode_png(&pixmap, PngCompression::default())?;
-//! assert_eq!(&png[1..4], b"PNG");
+//! assert_eq!((pixmap.width(), pixmap.height()), (64, 64));
+//! // The leg's ink is drawn: not every pixel is the background's.
+//! assert!(pixmap.pixels().iter().any(|p| p != &pixmap.pixels()[0]));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
 mod clip;
 pub mod drawing;
-mod encode;
 mod frame;
 mod overlay;
 pub(crate) mod stage;
 
 pub use clip::{ClipRenderer, Framing, MAX_LOOPED_FRAME, RenderError, RenderSettings};
-pub use encode::{PngCompression, encode_png, encode_png_into};
 pub use frame::{FrameScratch, FrameWorker};
 pub use overlay::{LINE_OF_ACTION, Overlays};
 pub use tiny_skia::{Pixmap, PixmapMut, Transform};

@@ -5,7 +5,8 @@
 //! cargo run --release --example walk_cycle -- out.png
 //! ```
 
-use toonbend::figure::{SheetStyle, comparison_sheet, encode_png};
+use toonbend::encode::{PngCompression, encode_png};
+use toonbend::figure::{SheetStyle, comparison_sheet};
 use toonbend::{Rig, SolveOptions};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -18,7 +19,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let walk = rig.clip_id("walk").ok_or("the walker has no walk clip")?;
     // Ten frames of one cycle: the straight row above the bent row, 1600 px wide.
     let sheet = comparison_sheet(&rig, walk, &SolveOptions::default(), 10, &SheetStyle::default())?;
-    std::fs::write(&out, encode_png(&sheet)?)?;
+    std::fs::write(&out, encode_png(&sheet, PngCompression::Default)?)?;
     println!("wrote {out}");
     Ok(())
 }

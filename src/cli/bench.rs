@@ -11,12 +11,13 @@ use rayon::prelude::*;
 use serde_json::json;
 
 use toonbend::bench::{STAGES, StageTimes, median, time_bend_solve, time_realtime, timed_frame};
-use toonbend::figure::{GifOptions, GifWriter, SideBySide};
+use toonbend::encode::{GIF_MAX_FPS, GifOptions, GifWriter, PngFrameWorker};
+use toonbend::figure::SideBySide;
 use toonbend::render::{ClipRenderer, FrameWorker, RenderSettings};
 use toonbend::{ClipId, Rig, SolveOptions};
 
 use super::common::{bad_input, choose_clip, load_rig};
-use super::frames::{GifShare, ordered, pool, thread_count};
+use super::frames::{encode_frames, pool, thread_count};
 use super::output::{PendingFile, Size, check_extension, check_output, parse_size};
 use super::render::{PngArgs, parse_threads};
 
@@ -99,13 +100,13 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
             .into_par_iter()
             .map_init(
                 || None,
-                |w: &mut Option<FrameWorker>, t| {
+                |w: &mut Option<PngFrameWorker>, t| {
                     let w = match w {
                         Some(w) => w,
-                        None => w.insert(FrameWorker::new(&renderer)?),
+                        None => w.insert(PngFrameWorker::new(&renderer, compression)?),
                     };
-                    let times = timed_frame(w, &renderer, frame_at(t), compression)?;
-                    Ok((times, w.png.len()))
+                    let times = timed_frame(w, &renderer, frame_at(t))?;
+                    Ok((times, w.png.bytes().len()))
                 },
             )
             .collect()
@@ -148,7 +149,7 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
         "height": settings.height,
         "threads": threads,
         "bent": !a.straight,
-        "png_compression": format!("{compression:?}").to_lowercase(),
+        "png_compression": compression.to_string(),
         "fps": fps,
         "wall_s": wall.as_secs_f64(),
         // CPU time of the whole process over the frames (every thread), from the kernel's
@@ -230,32 +231,35 @@ fn compare_gif(rig: &Rig, clip: ClipId, threads: usize) -> anyhow::Result<GifRun
     let (straight, bent) = (straight?, bent?);
     let side = SideBySide::new(GIF_CELL.0, GIF_CELL.1)?;
     let size = side.size();
-    let mut gif = GifWriter::new(
-        Vec::new(),
+    let mut bytes = Vec::new();
+    let gif = GifWriter::new(
+        &mut bytes,
         size.0,
         size.1,
-        rig.fps().min(50.0),
+        rig.fps().min(GIF_MAX_FPS),
         GifOptions::default(),
     )?;
     let (n, looping) = (straight.frames(), straight.loops());
-    let share = GifShare::default();
-    ordered(
+    let canvas = || tiny_skia::Pixmap::new(size.0, size.1).context("the side-by-side canvas");
+    encode_frames(
         0..GIF_FRAMES,
         4 * threads,
-        || Ok((FrameWorker::new(&straight)?, FrameWorker::new(&bent)?, None)),
-        |(ws, wb, local), t| {
+        gif,
+        "the compare --gif equivalent",
+        || Ok((FrameWorker::new(&straight)?, FrameWorker::new(&bent)?, canvas()?)),
+        |(ws, wb, canvas), t| {
             let t = if looping { t } else { t % n };
             let left = ws.render(&straight, t)?;
             let right = wb.render(&bent, t)?;
-            share.prepare(local, &side.compose(left, right)?, false)
+            side.compose_into(canvas, left, right)?;
+            Ok(&*canvas)
         },
-        |_, mut frame| share.push(&mut gif, &mut frame),
+        |_| {},
     )?;
-    let bytes = gif.finish()?.len();
     Ok(GifRun {
         size,
         time: start.elapsed(),
-        bytes,
+        bytes: bytes.len(),
     })
 }
 

@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use toonbend::figure::{CurvePlot, FigureError, plot_curves_png};
+use anyhow::Context;
+use toonbend::encode::{PngCompression, encode_png};
+use toonbend::figure::{CurvePlot, FigureError, plot_curves};
 
 use super::common::bad_input;
 use super::output::{Size, check_extension, check_output, parse_size, write_file};
@@ -52,10 +54,11 @@ pub fn curves(a: &CurvesArgs) -> anyhow::Result<()> {
         },
         ..CurvePlot::default()
     };
-    let png = plot_curves_png(&plot).map_err(|e| match e {
+    let pixmap = plot_curves(&plot).map_err(|e| match e {
         FigureError::BadSize { .. } => bad_input(format!("--size: {e}")),
         other => anyhow::Error::new(other).context("cannot draw the curves"),
     })?;
+    let png = encode_png(&pixmap, PngCompression::default()).context("encoding the curves")?;
     write_file(&a.output, &png, a.force)?;
     eprintln!("wrote {}", a.output.display());
     Ok(())

@@ -2,6 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
+use anyhow::Context;
+use toonbend::encode::{EncodeError, PngCompression, encode_png};
 use toonbend::figure::{self, CurvePlot, FigureError, SheetLayout, SheetStyle};
 use toonbend::{ClipBends, ClipId, Rig, SolveOptions};
 
@@ -123,6 +125,9 @@ fn figure_error(e: FigureError, what: &str) -> anyhow::Error {
         FigureError::BadSize { .. } | FigureError::BadAngle(_) | FigureError::Empty(_) => {
             bad_input(format!("{what}: {e}"))
         }
+        FigureError::Encode(e @ (EncodeError::BadSize { .. } | EncodeError::Empty(_))) => {
+            bad_input(format!("{what}: {e}"))
+        }
         other => anyhow::Error::new(other).context(format!("cannot draw {what}")),
     }
 }
@@ -229,7 +234,8 @@ impl Jobs<'_> {
     }
 
     fn write_png(&self, path: &Path, pixmap: &tiny_skia::Pixmap) -> anyhow::Result<()> {
-        let png = figure::encode_png(pixmap).map_err(|e| figure_error(e, &path.display().to_string()))?;
+        let png = encode_png(pixmap, PngCompression::default())
+            .with_context(|| format!("{}: cannot encode", path.display()))?;
         write_file(path, &png, self.force)?;
         println!("wrote {}", path.display());
         Ok(())
@@ -288,7 +294,8 @@ pub fn demo(a: &DemoArgs) -> anyhow::Result<()> {
     jobs(walk).sheet(&path(DEMO_FILES[0]), 10, None)?;
     jobs(walk).gif(&path(DEMO_FILES[1]), GIF_CELL)?;
     jobs(run).sheet(&path(DEMO_FILES[2]), 8, None)?;
-    let curves = figure::plot_curves_png(&CurvePlot::default()).map_err(|e| figure_error(e, "the curves"))?;
+    let curves = figure::plot_curves(&CurvePlot::default()).map_err(|e| figure_error(e, "the curves"))?;
+    let curves = encode_png(&curves, PngCompression::default()).context("encoding the curves")?;
     write_file(&path(DEMO_FILES[3]), &curves, a.force)?;
     println!("wrote {}", path(DEMO_FILES[3]).display());
     let frame = liveliest_frame(&rig, walk);

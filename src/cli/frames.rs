@@ -1,14 +1,12 @@
-//! Frames on every core: a thread pool of the size asked, and an ordered pipeline whose memory
-//! does not grow with the clip's length.
+//! Frames on every core: a thread pool of the size asked, an ordered pipeline whose memory
+//! does not grow with the clip's length, and the loops that drive a frame sink through it.
 
-use std::io::Write;
 use std::ops::Range;
-use std::sync::OnceLock;
 
 use anyhow::Context;
 use rayon::prelude::*;
 use tiny_skia::Pixmap;
-use toonbend::figure::{EncodedGifFrame, GifFrameEncoder, GifWriter};
+use toonbend::encode::{FrameEncoder, FrameSink, PngDirectory, PngFileEncoder};
 
 /// `--threads N`: the number asked, or every core.
 pub fn thread_count(asked: Option<usize>) -> usize {
@@ -79,56 +77,68 @@ pub fn ordered<S, T: Send>(
     Ok(())
 }
 
-/// A drawn frame on its way to the animation writers: its pixels (for an APNG, or a GIF whose
-/// palette is not built yet) and its GIF frame, encoded by the thread that drew it.
-pub struct AnimFrame {
-    /// The pixels, when a writer still needs them.
-    pub pixmap: Option<Pixmap>,
-    /// The GIF frame, once the palette is known.
-    pub gif: Option<EncodedGifFrame>,
+/// Draws every frame of `frames` on the current pool with `draw` (each thread keeping the
+/// state `init` makes, and its own encoder of `sink`), encodes it on that thread, hands it to
+/// `sink` in frame order and tells `done`; then finishes the sink. Errors of the sink name
+/// `what` (the outputs).
+///
+/// Frames go through [`ordered`]: memory does not grow with the clip, and the bytes do not
+/// depend on the number of threads.
+pub fn encode_frames<D, S: FrameSink>(
+    frames: Range<usize>,
+    window: usize,
+    mut sink: S,
+    what: &str,
+    init: impl Fn() -> anyhow::Result<D> + Sync + Send,
+    draw: impl Fn(&mut D, usize) -> anyhow::Result<&Pixmap> + Sync + Send,
+    done: impl Fn(usize) + Sync + Send,
+) -> anyhow::Result<()> {
+    let encoder = sink.encoder();
+    ordered(
+        frames,
+        window,
+        || Ok((init()?, encoder.clone())),
+        |(state, encoder), t| {
+            let pixmap = draw(state, t)?;
+            encoder.encode(t, pixmap).with_context(|| what.to_string())
+        },
+        |t, encoded| {
+            sink.accept(t, encoded).with_context(|| what.to_string())?;
+            done(t);
+            Ok(())
+        },
+    )?;
+    sink.finish().with_context(|| what.to_string())
 }
 
-/// Hands a GIF's frame encoder from the writer to the threads once its palette is built, so
-/// that compositing, palette mapping and compression run in parallel; the file's bytes are the
-/// same whoever encodes a frame.
-#[derive(Default)]
-pub struct GifShare {
-    encoder: OnceLock<GifFrameEncoder>,
-}
-
-impl GifShare {
-    /// In a worker: the frame for the writers. `keep_pixels` keeps the pixels for another
-    /// writer; `local` is the thread's own copy of the encoder.
-    pub fn prepare(
-        &self,
-        local: &mut Option<GifFrameEncoder>,
-        pixmap: &Pixmap,
-        keep_pixels: bool,
-    ) -> anyhow::Result<AnimFrame> {
-        if local.is_none() {
-            *local = self.encoder.get().cloned();
-        }
-        let gif = local.as_mut().map(|e| e.encode(pixmap)).transpose()?;
-        Ok(AnimFrame {
-            pixmap: (keep_pixels || gif.is_none()).then(|| pixmap.clone()),
-            gif,
-        })
-    }
-
-    /// In the sink: writes the frame to the GIF, and shares the encoder once there is one.
-    pub fn push<W: Write>(&self, gif: &mut GifWriter<W>, frame: &mut AnimFrame) -> anyhow::Result<()> {
-        match (frame.gif.take(), &frame.pixmap) {
-            (Some(encoded), _) => gif.push_encoded(encoded)?,
-            (None, Some(pixmap)) => gif.push(pixmap)?,
-            (None, None) => anyhow::bail!("a GIF frame without its pixels"),
-        }
-        if self.encoder.get().is_none()
-            && let Some(e) = gif.frame_encoder()
-        {
-            let _ = self.encoder.set(e);
-        }
-        Ok(())
-    }
+/// [`encode_frames`] for a directory of PNG files alone: no frame waits for another, so each
+/// is drawn, encoded and written wherever a thread is free, in any order.
+pub fn write_png_files<D, F>(
+    frames: Range<usize>,
+    sink: PngDirectory<F>,
+    init: impl Fn() -> anyhow::Result<D> + Sync + Send,
+    draw: impl Fn(&mut D, usize) -> anyhow::Result<&Pixmap> + Sync + Send,
+    done: impl Fn(usize) + Sync + Send,
+) -> anyhow::Result<()>
+where
+    F: Fn(&std::path::Path, &[u8]) -> std::io::Result<()> + Send + Sync,
+{
+    let encoder = sink.encoder();
+    frames.into_par_iter().try_for_each_init(
+        || None,
+        |state: &mut Option<(D, PngFileEncoder<F>)>, t| -> anyhow::Result<()> {
+            let (state, encoder) = match state {
+                Some(s) => s,
+                None => state.insert((init()?, encoder.clone())),
+            };
+            let pixmap = draw(state, t)?;
+            // The file is written here; the sink's `accept` would have nothing to do.
+            encoder.encode(t, pixmap).context("encoding")?;
+            done(t);
+            Ok(())
+        },
+    )?;
+    sink.finish().context("encoding")
 }
 
 #[cfg(test)]

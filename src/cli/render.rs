@@ -3,19 +3,17 @@
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-use toonbend::figure::anim_out::GIF_MAX_FPS;
-use toonbend::figure::{ApngWriter, GifOptions, GifWriter};
-use toonbend::render::{
-    ClipRenderer, FrameWorker, Framing, MAX_LOOPED_FRAME, PngCompression, RenderSettings, encode_png,
+use toonbend::encode::{
+    ApngWriter, GIF_MAX_FPS, GifOptions, GifWriter, PngCompression, PngDirectory, encode_png,
 };
+use toonbend::render::{ClipRenderer, FrameWorker, Framing, MAX_LOOPED_FRAME, RenderSettings};
 use toonbend::{ClipId, Rig, SolveOptions};
 
 use super::common::{BendFlags, bad_input, choose_clip, load_rig};
-use super::frames::{AnimFrame, GifShare, ordered, pool, thread_count};
+use super::frames::{encode_frames, pool, thread_count, write_png_files};
 use super::output::{
     FrameRange, PendingFile, Size, atomic_write, check_extension, check_out_dir, check_output, create_out_dir,
 };
@@ -67,25 +65,14 @@ pub struct RenderArgs {
 pub struct PngArgs {
     /// PNG compression of the frames: `fast` (fdeflate, Up filter: quick and small for flat
     /// cartoon frames), `default` (zlib, adaptive filters) or `best` (smallest, slow).
-    #[arg(long, value_name = "LEVEL", default_value = "fast")]
-    png_compression: PngCompressionArg,
-}
-
-#[derive(Debug, Clone, Copy, clap::ValueEnum)]
-enum PngCompressionArg {
-    Fast,
-    Default,
-    Best,
+    #[arg(long, value_name = "LEVEL", default_value_t = PngCompression::Fast)]
+    png_compression: PngCompression,
 }
 
 impl PngArgs {
     /// The encoder setting asked for.
     pub fn compression(&self) -> PngCompression {
-        match self.png_compression {
-            PngCompressionArg::Fast => PngCompression::Fast,
-            PngCompressionArg::Default => PngCompression::Balanced,
-            PngCompressionArg::Best => PngCompression::High,
-        }
+        self.png_compression
     }
 }
 
@@ -171,17 +158,8 @@ impl LookArgs {
     }
 }
 
-/// The file name of a frame: four digits at least, more for clips that need them, so the
-/// names of any range are the names of the full render.
-fn frame_name(frame: usize, frames: usize) -> String {
-    frame_file(frame, frames, "png")
-}
-
-/// [`frame_name`] with another extension.
-pub(super) fn frame_file(frame: usize, frames: usize, ext: &str) -> String {
-    let digits = frames.saturating_sub(1).to_string().len().max(4);
-    format!("frame_{frame:0digits$}.{ext}")
-}
+/// The file name of a frame with extension `ext`, as a render's PNG files are named.
+pub(super) use toonbend::encode::frame_file_name as frame_file;
 
 /// The frames `--frames` asks for (all by default), checked against the clip.
 pub(super) fn frame_range(rig: &Rig, clip: ClipId, asked: Option<FrameRange>) -> anyhow::Result<FrameRange> {
@@ -322,10 +300,9 @@ pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
         bar: &bar,
     };
     let frames = range.first..range.last + 1;
-    if a.apng.is_none() && a.gif.is_none() {
-        pool.install(|| job.write_frames(frames))?;
-    } else {
-        pool.install(|| job.write_animations(frames, threads, a))?;
+    match (&a.out, a.apng.is_none() && a.gif.is_none()) {
+        (Some(dir), true) => pool.install(|| job.write_frames(dir, frames))?,
+        _ => pool.install(|| job.write_animations(frames, threads, a))?,
     }
     bar.finish_and_clear();
     Ok(())
@@ -342,38 +319,38 @@ struct Job<'a> {
 }
 
 impl Job<'_> {
-    /// Draws frame `t` with a thread's worker, and writes its PNG file if a directory is set.
-    fn draw(&self, w: &mut FrameWorker, t: usize) -> anyhow::Result<()> {
-        w.render(self.renderer, t).context("rendering")?;
-        if let Some(dir) = self.out {
-            let png = w.encode(self.compression).context("encoding")?;
-            atomic_write(&dir.join(frame_name(t, self.frames)), png)?;
-        }
-        Ok(())
+    /// Draws frame `t` with a thread's worker.
+    fn draw<'w>(&self, w: &'w mut FrameWorker, t: usize) -> anyhow::Result<&'w tiny_skia::Pixmap> {
+        w.render(self.renderer, t).context("rendering")
     }
 
     fn worker(&self) -> anyhow::Result<FrameWorker> {
         FrameWorker::new(self.renderer).context("rendering")
     }
 
+    /// The PNG files of `dir`, each written whole under a temporary name and renamed.
+    fn png_directory(
+        &self,
+        dir: &Path,
+    ) -> PngDirectory<impl Fn(&Path, &[u8]) -> std::io::Result<()> + Send + Sync> {
+        PngDirectory::new(dir, self.frames, self.compression, |path: &Path, bytes: &[u8]| {
+            atomic_write(path, bytes).map_err(std::io::Error::other)
+        })
+    }
+
     /// PNG files only: every frame on its own, each thread reusing its worker.
-    fn write_frames(&self, frames: std::ops::Range<usize>) -> anyhow::Result<()> {
-        frames.into_par_iter().try_for_each_init(
-            || None,
-            |w: &mut Option<FrameWorker>, t| -> anyhow::Result<()> {
-                let w = match w {
-                    Some(w) => w,
-                    None => w.insert(self.worker()?),
-                };
-                self.draw(w, t)?;
-                self.bar.inc(1);
-                Ok(())
-            },
+    fn write_frames(&self, dir: &Path, frames: std::ops::Range<usize>) -> anyhow::Result<()> {
+        write_png_files(
+            frames,
+            self.png_directory(dir),
+            || self.worker(),
+            |w, t| self.draw(w, t),
+            |_| self.bar.inc(1),
         )
     }
 
-    /// Animations (and PNG files, if asked): frames drawn in parallel, a few chunks at a time,
-    /// and pushed in order to each animation writer.
+    /// Animations (and PNG files, if asked): frames drawn and encoded in parallel, a few
+    /// chunks at a time, and handed in order to each animation writer.
     fn write_animations(
         &self,
         frames: std::ops::Range<usize>,
@@ -381,7 +358,7 @@ impl Job<'_> {
         a: &RenderArgs,
     ) -> anyhow::Result<()> {
         let (w, h) = (a.look.size.width, a.look.size.height);
-        let fps = self.renderer_fps();
+        let fps = self.renderer.rig().fps();
         let count = u32::try_from(frames.len()).context("too many frames for an APNG")?;
         let mut apng_file = a
             .apng
@@ -393,65 +370,38 @@ impl Job<'_> {
             .as_deref()
             .map(|p| PendingFile::create(p, a.force))
             .transpose()?;
-        let shown = |p: &Option<PathBuf>| p.as_deref().map(|p| p.display().to_string()).unwrap_or_default();
+        let shown = |p: &Option<PathBuf>| p.as_deref().map(|p| p.display().to_string());
         let (apng_name, gif_name) = (shown(&a.apng), shown(&a.gif));
-        let mut apng = match &mut apng_file {
-            Some(f) => {
-                Some(ApngWriter::new(f.writer(), w, h, fps, count).with_context(|| apng_name.clone())?)
-            }
-            None => None,
-        };
-        let mut gif = match &mut gif_file {
+        let apng = match &mut apng_file {
             Some(f) => Some(
-                GifWriter::new(f.writer(), w, h, fps, GifOptions::default())
-                    .with_context(|| gif_name.clone())?,
+                ApngWriter::new(f.writer(), w, h, fps, count)
+                    .with_context(|| apng_name.clone().unwrap_or_default())?,
             ),
             None => None,
         };
-        let share = GifShare::default();
-        let (keep_pixels, to_gif) = (apng.is_some(), gif.is_some());
-        ordered(
+        let gif = match &mut gif_file {
+            Some(f) => Some(
+                GifWriter::new(f.writer(), w, h, fps, GifOptions::default())
+                    .with_context(|| gif_name.clone().unwrap_or_default())?,
+            ),
+            None => None,
+        };
+        let dir = self.out.map(|d| self.png_directory(d));
+        let outputs: Vec<String> = [apng_name, gif_name].into_iter().flatten().collect();
+        encode_frames(
             frames,
             4 * threads,
-            || Ok((self.worker()?, None)),
-            |(w, local), t| {
-                self.draw(w, t)?;
-                if to_gif {
-                    share.prepare(local, &w.pixmap, keep_pixels)
-                } else {
-                    Ok(AnimFrame {
-                        pixmap: Some(w.pixmap.clone()),
-                        gif: None,
-                    })
-                }
-            },
-            |_, mut frame| {
-                if let Some(gif) = &mut gif {
-                    share.push(gif, &mut frame).with_context(|| gif_name.clone())?;
-                }
-                if let (Some(apng), Some(pixmap)) = (&mut apng, &frame.pixmap) {
-                    apng.push(pixmap).with_context(|| apng_name.clone())?;
-                }
-                self.bar.inc(1);
-                Ok(())
-            },
+            (dir, (apng, gif)),
+            &outputs.join(", "),
+            || self.worker(),
+            |w, t| self.draw(w, t),
+            |_| self.bar.inc(1),
         )?;
-        if let Some(w) = apng.take() {
-            w.finish().with_context(|| apng_name.clone())?;
-        }
-        if let Some(w) = gif.take() {
-            w.finish().with_context(|| gif_name.clone())?;
-        }
-        // The writers borrow the files until here.
-        drop((apng, gif));
+        // The writers borrowed the files until here.
         for file in [apng_file, gif_file].into_iter().flatten() {
             file.commit()?;
         }
         Ok(())
-    }
-
-    fn renderer_fps(&self) -> f32 {
-        self.renderer.rig().fps()
     }
 }
 
@@ -474,16 +424,4 @@ pub fn still(a: &StillArgs) -> anyhow::Result<()> {
     let pixmap = renderer.frame_pixmap(a.frame).context("rendering")?;
     let png = encode_png(&pixmap, a.png.compression()).context("encoding")?;
     atomic_write(&a.out, &png)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::frame_name;
-
-    #[test]
-    fn frame_names_have_four_digits_or_as_many_as_the_clip_needs() {
-        assert_eq!(frame_name(3, 24), "frame_0003.png");
-        assert_eq!(frame_name(3, 10_001), "frame_00003.png");
-        assert_eq!(frame_name(9999, 10_000), "frame_9999.png");
-    }
 }

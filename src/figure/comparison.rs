@@ -7,8 +7,9 @@ use std::io::Write;
 
 use tiny_skia::Pixmap;
 
-use super::{FigureError, GifOptions, GifWriter, SheetLayout, SheetStyle, SideBySide, SweepLayout};
+use super::{FigureError, SheetLayout, SheetStyle, SideBySide, SweepLayout};
 use super::{compose_sheet, compose_sweep};
+use crate::encode::{GifOptions, GifWriter};
 use crate::render::{ClipRenderer, RenderError, RenderSettings};
 use crate::{ClipId, Rig, SolveOptions};
 
@@ -120,7 +121,7 @@ pub fn comparison_gif<W: Write>(
         side.compose_into(&mut canvas, &left, &right)?;
         gif.push(&canvas)?;
     }
-    gif.finish()
+    Ok(gif.finish()?)
 }
 
 /// Figure 9: frame `frame` of `clip` at each largest bend of `b_max_deg` (degrees), side by

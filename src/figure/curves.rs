@@ -3,7 +3,8 @@
 //! that favours concave bends (`child_bias +1`) and one that favours convex (`-1`).
 //!
 //! The numbers come from [`crate::bend::interpolate`] and [`crate::bend::child_skew`], the
-//! same functions the solve uses; this module only samples them and hands them to the plot.
+//! same functions the solve uses; this module only samples them, and the plot module
+//! ([`plot_curves`](super::plot_curves)) draws them.
 
 use glam::Vec2;
 
@@ -151,18 +152,6 @@ pub fn lobe_area(points: &[(f64, f64)], positive: bool) -> f64 {
         .sum()
 }
 
-/// The Figure 8 plot as an RGB buffer of `width * height * 3` bytes.
-pub fn plot_curves_rgb(plot: &CurvePlot) -> Result<Vec<u8>, FigureError> {
-    plot.check()?;
-    super::curves_plot::draw(plot)
-}
-
-/// The Figure 8 plot as PNG bytes.
-pub fn plot_curves_png(plot: &CurvePlot) -> Result<Vec<u8>, FigureError> {
-    let rgb = plot_curves_rgb(plot)?;
-    super::encode::encode_png_rgb(&rgb, plot.width, plot.height)
-}
-
 /// The name of a curve as the command line spells it.
 #[must_use]
 pub fn curve_name(curve: Curve) -> &'static str {
@@ -232,10 +221,7 @@ mod tests {
             width: 100,
             ..CurvePlot::default()
         };
-        assert!(matches!(
-            plot_curves_rgb(&small),
-            Err(FigureError::BadSize { .. })
-        ));
+        assert!(matches!(small.check(), Err(FigureError::BadSize { .. })));
         let nan = CurvePlot {
             alpha_deg: f32::NAN,
             ..CurvePlot::default()

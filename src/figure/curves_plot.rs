@@ -1,4 +1,4 @@
-//! Draws the Figure 8 curves with plotters into an RGB buffer.
+//! Draws the Figure 8 curves ([`CurvePlot`]) with plotters into an RGB buffer or a pixmap.
 //!
 //! plotters' bitmap backend draws lines without anti-aliasing, so the plot is drawn at twice
 //! the size and averaged down: smooth curves and text for the cost of four times the pixels.
@@ -9,8 +9,10 @@ use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use super::FigureError;
+use tiny_skia::Pixmap;
+
 use super::curves::{CurvePlot, CurveSeries};
+use super::{FigureError, new_pixmap};
 use crate::bend::Curve;
 
 /// The family name the shipped font is registered under in plotters.
@@ -55,7 +57,12 @@ fn plot_error<E: std::fmt::Debug>(e: E) -> FigureError {
     FigureError::Plot(format!("{e:?}"))
 }
 
-pub(super) fn draw(plot: &CurvePlot) -> Result<Vec<u8>, FigureError> {
+/// The Figure 8 plot as an RGB buffer of `width * height * 3` bytes, rows top to bottom.
+///
+/// # Errors
+/// What [`CurvePlot::check`] refuses, or [`FigureError::Plot`].
+pub fn plot_curves_rgb(plot: &CurvePlot) -> Result<Vec<u8>, FigureError> {
+    plot.check()?;
     register_font();
     let (w, h) = (plot.width * SS, plot.height * SS);
     let mut big = vec![0u8; (w as usize) * (h as usize) * 3];
@@ -65,6 +72,21 @@ pub(super) fn draw(plot: &CurvePlot) -> Result<Vec<u8>, FigureError> {
         root.present().map_err(plot_error)?;
     }
     Ok(downsample(&big, w as usize, h as usize, SS as usize))
+}
+
+/// The Figure 8 plot as an opaque pixmap of `width` x `height`, for
+/// [`encode_png`](crate::encode::encode_png).
+///
+/// # Errors
+/// As [`plot_curves_rgb`].
+pub fn plot_curves(plot: &CurvePlot) -> Result<Pixmap, FigureError> {
+    let rgb = plot_curves_rgb(plot)?;
+    let mut pixmap = new_pixmap(plot.width, plot.height)?;
+    // Opaque, so premultiplied and straight colour agree.
+    for (px, c) in pixmap.data_mut().chunks_exact_mut(4).zip(rgb.chunks_exact(3)) {
+        px.copy_from_slice(&[c[0], c[1], c[2], 255]);
+    }
+    Ok(pixmap)
 }
 
 /// Pixel sizes scaled to the output: `k` is 1 at 1200 px wide.
@@ -382,7 +404,7 @@ mod tests {
             height: 450,
             ..CurvePlot::default()
         };
-        let rgb = super::super::curves::plot_curves_rgb(&plot).unwrap();
+        let rgb = plot_curves_rgb(&plot).unwrap();
         assert_eq!(rgb.len(), 600 * 450 * 3);
         let total = 600 * 450;
         let (solid, _) = colours(Curve::Paper, false);
@@ -403,10 +425,36 @@ mod tests {
             curves: CurvePlot::all_curves(),
             ..CurvePlot::default()
         };
-        let rgb = super::super::curves::plot_curves_rgb(&plot).unwrap();
+        let rgb = plot_curves_rgb(&plot).unwrap();
         for c in CurvePlot::all_curves() {
             let (solid, _) = colours(c, true);
             assert!(count_near(&rgb, solid, 30) > 300, "{c:?}");
         }
+    }
+
+    #[test]
+    fn the_pixmap_holds_the_rgb_plot_opaque_and_a_bad_plot_is_refused() {
+        let plot = CurvePlot {
+            width: 400,
+            height: 300,
+            ..CurvePlot::default()
+        };
+        let rgb = plot_curves_rgb(&plot).unwrap();
+        let pixmap = plot_curves(&plot).unwrap();
+        assert_eq!((pixmap.width(), pixmap.height()), (400, 300));
+        let got: Vec<u8> = pixmap
+            .pixels()
+            .iter()
+            .flat_map(|p| {
+                assert_eq!(p.alpha(), 255);
+                [p.red(), p.green(), p.blue()]
+            })
+            .collect();
+        assert!(got == rgb, "the pixmap's colours are the plot's");
+        let small = CurvePlot {
+            width: 100,
+            ..CurvePlot::default()
+        };
+        assert!(matches!(plot_curves(&small), Err(FigureError::BadSize { .. })));
     }
 }

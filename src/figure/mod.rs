@@ -1,26 +1,23 @@
-//! The paper's figures and the pictures that compare straight and bent animation: labels in a
-//! shipped font, the interpolation-curve plot (Figure 8), the straight/bent sheet (Figure 3),
-//! the `b_max` sweep (Figure 9), side-by-side frames, and GIF/APNG/PNG output.
+//! The paper's figures and the pictures that compare straight and bent animation, as layouts
+//! into pixmaps: labels in a shipped font, the interpolation-curve plot (Figure 8), the
+//! straight/bent sheet (Figure 3), the `b_max` sweep (Figure 9) and side-by-side frames.
+//! Turning them into files is the [`encode`](crate::encode) module's work (the animated
+//! comparison is written through its GIF writer).
 //!
 //! Nothing here knows how a character is drawn: every composition takes a closure that renders
 //! one cell into a [`tiny_skia::Pixmap`] of the size it is asked for, so the layout is tested
 //! with plain rectangles and the renderer is tested on its own.
 
-pub mod anim_out;
 pub mod comparison;
 pub mod curves;
 mod curves_plot;
-pub mod encode;
-pub mod palette;
 pub mod sheet;
 pub mod side_by_side;
 pub mod text;
 
-pub use anim_out::{ApngWriter, EncodedGifFrame, FrameDelays, GifFrameEncoder, GifOptions, GifWriter};
 pub use comparison::{bmax_sweep, comparison_gif, comparison_sheet, cycle_frames};
-pub use curves::{CurvePlot, CurveSeries, plot_curves_png, plot_curves_rgb};
-pub use encode::{encode_png, encode_png_rgb};
-pub use palette::{Palette, PaletteBuilder, PaletteMapper};
+pub use curves::{CurvePlot, CurveSeries};
+pub use curves_plot::{plot_curves, plot_curves_rgb};
 pub use sheet::{SheetLayout, SheetStyle, SweepLayout, compose_sheet, compose_sweep};
 pub use side_by_side::SideBySide;
 pub use text::{Align, Font, TextStyle};
@@ -39,9 +36,6 @@ pub enum FigureError {
         /// What was expected.
         reason: &'static str,
     },
-    /// A frame rate that is not a positive finite number.
-    #[error("bad frame rate {0}: expected a finite number above 0")]
-    BadFps(f32),
     /// A cell renderer returned a pixmap of another size than the one asked for.
     #[error("{what} is {found_w}x{found_h}, expected {want_w}x{want_h}")]
     WrongCellSize {
@@ -62,29 +56,15 @@ pub enum FigureError {
     /// A figure with nothing in it (no frames, no values, no curves).
     #[error("nothing to draw: {0}")]
     Empty(&'static str),
-    /// An animation got more frames than it was created for, or fewer at the end.
-    #[error("the animation was declared with {declared} frames but got {got}")]
-    FrameCount {
-        /// Frames declared when the writer was made.
-        declared: u32,
-        /// Frames pushed.
-        got: u32,
-    },
     /// Font data that is not a TrueType or OpenType font.
     #[error("the font data is not a TrueType or OpenType font")]
     BadFont,
     /// The plotting library failed.
     #[error("plot: {0}")]
     Plot(String),
-    /// The PNG or APNG encoder failed.
-    #[error("png: {0}")]
-    Png(#[from] png::EncodingError),
-    /// The GIF encoder failed.
-    #[error("gif: {0}")]
-    Gif(#[from] gif::EncodingError),
-    /// Writing the output failed.
-    #[error(transparent)]
-    Io(#[from] std::io::Error),
+    /// The animated comparison could not be encoded or written.
+    #[error("encoding failed")]
+    Encode(#[from] crate::encode::EncodeError),
     /// A frame of the character did not render.
     #[error(transparent)]
     Render(#[from] crate::render::RenderError),

@@ -54,7 +54,11 @@ fn save(name: &str, p: &Pixmap) {
     // Set TOONBEND_FIGURE_DIR to keep the pictures for a look.
     if let Some(dir) = std::env::var_os("TOONBEND_FIGURE_DIR") {
         let path = std::path::Path::new(&dir).join(name);
-        std::fs::write(&path, super::super::encode::encode_png(p).unwrap()).unwrap();
+        std::fs::write(
+            &path,
+            crate::encode::encode_png(p, crate::encode::PngCompression::Fast).unwrap(),
+        )
+        .unwrap();
     }
 }
 

@@ -185,7 +185,7 @@ mod tests {
         let blue = flat(256, 200, Color::from_rgba8(0, 0, 255, 255));
         let out = sbs.compose(&red, &blue).unwrap();
         if let Some(dir) = std::env::var_os("TOONBEND_FIGURE_DIR") {
-            let png = super::super::encode::encode_png(&out).unwrap();
+            let png = crate::encode::encode_png(&out, crate::encode::PngCompression::Fast).unwrap();
             std::fs::write(std::path::Path::new(&dir).join("side_by_side_dummy.png"), png).unwrap();
         }
         assert_eq!((out.width(), out.height()), (w, h));

@@ -66,9 +66,6 @@ pub enum RenderError {
         /// Pixmap height.
         found_height: u32,
     },
-    /// The PNG encoder failed.
-    #[error("PNG encoding failed: {0}")]
-    Encode(String),
 }
 
 /// Where the camera looks.

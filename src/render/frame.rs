@@ -9,7 +9,6 @@
 use tiny_skia::{Color, Pixmap, PixmapMut};
 
 use super::clip::{ClipRenderer, RenderError};
-use super::encode::{PngCompression, encode_png_into};
 use super::stage;
 use crate::anim::{self, Pose};
 use crate::geom::DeformedFrame;
@@ -61,18 +60,14 @@ impl FrameScratch {
     }
 }
 
-/// What one thread keeps from frame to frame to render and encode: the renderer's scratch, a
-/// pixmap, and the encoder's buffers. After the first frame nothing is allocated.
+/// What one thread keeps from frame to frame to render: the renderer's scratch and a pixmap.
+/// After the first frame nothing is allocated.
 #[derive(Debug)]
 pub struct FrameWorker {
     /// Pose, deformers and bent art.
     pub scratch: FrameScratch,
     /// The canvas.
     pub pixmap: Pixmap,
-    /// The pixels converted for the encoder.
-    pub pixels: Vec<u8>,
-    /// The last encoded frame's PNG bytes.
-    pub png: Vec<u8>,
 }
 
 impl FrameWorker {
@@ -89,8 +84,6 @@ impl FrameWorker {
                 height,
                 why: "tiny-skia cannot allocate it",
             })?,
-            pixels: Vec::new(),
-            png: Vec::new(),
         })
     }
 
@@ -101,15 +94,6 @@ impl FrameWorker {
     pub fn render(&mut self, renderer: &ClipRenderer<'_>, frame: usize) -> Result<&Pixmap, RenderError> {
         renderer.render_with(frame, &mut self.scratch, &mut self.pixmap.as_mut())?;
         Ok(&self.pixmap)
-    }
-
-    /// Encodes the pixmap as PNG into [`FrameWorker::png`].
-    ///
-    /// # Errors
-    /// As [`encode_png_into`].
-    pub fn encode(&mut self, compression: PngCompression) -> Result<&[u8], RenderError> {
-        encode_png_into(&self.pixmap, compression, &mut self.pixels, &mut self.png)?;
-        Ok(&self.png)
     }
 }
 
@@ -239,7 +223,7 @@ impl ClipRenderer<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::render::{RenderSettings, encode_png};
+    use crate::render::RenderSettings;
     use crate::solve::SolveOptions;
 
     fn walker() -> crate::Rig {
@@ -261,11 +245,6 @@ mod tests {
         for t in [17, 3, 27, 0, 9, 3] {
             let fresh = r.frame_pixmap(t).unwrap();
             assert_eq!(w.render(&r, t).unwrap().data(), fresh.data(), "frame {t}");
-            let png = w.encode(crate::render::PngCompression::Fast).unwrap().to_vec();
-            assert_eq!(
-                png,
-                encode_png(&fresh, crate::render::PngCompression::Fast).unwrap()
-            );
         }
     }
 

@@ -8,7 +8,8 @@
 
 use std::process::Command;
 
-use toonbend::render::{ClipRenderer, PngCompression, RenderSettings, encode_png};
+use toonbend::encode::{PngCompression, encode_png};
+use toonbend::render::{ClipRenderer, RenderSettings};
 use toonbend::{Rig, SolveOptions};
 
 use crate::support::root;

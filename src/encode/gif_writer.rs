@@ -1,50 +1,20 @@
-//! Animated output, one frame at a time: GIF with one palette for the whole animation, and
-//! lossless APNG. Both loop forever and time their frames from the clip's frame rate.
+//! GIF output one frame at a time, with one palette for the whole animation, built from the
+//! first frames; later frames are composited, mapped and compressed on any thread (a
+//! [`GifSharedEncoder`]), and the file's bytes do not depend on where that work was done.
 
 use std::io::Write;
+use std::sync::{Arc, OnceLock};
 
 use tiny_skia::Pixmap;
 
-use super::FigureError;
+use super::delays::FrameDelays;
 use super::palette::{Palette, PaletteBuilder, PaletteMapper};
+use super::sink::{FrameEncoder, FrameSink};
+use super::{EncodeError, check_frame};
 
 /// GIF delays are whole centiseconds, and viewers show a delay under 2 cs as 10 cs: so a GIF
 /// cannot play faster than this.
 pub const GIF_MAX_FPS: f32 = 50.0;
-
-/// Per-frame delays in whole ticks (`ticks_per_second`) whose running total stays within half
-/// a tick of the true time, so a clip lasts as long as it should: at 24 fps in centiseconds the
-/// delays run 4, 4, 5, 4, 4, 4, ... and 24 frames last exactly 100 cs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FrameDelays {
-    fps: f64,
-    ticks_per_second: f64,
-}
-
-impl FrameDelays {
-    /// Delays for `fps` frames per second counted in `ticks_per_second` ticks.
-    pub fn new(fps: f32, ticks_per_second: u32) -> Result<FrameDelays, FigureError> {
-        if !(fps.is_finite() && fps > 0.0) || ticks_per_second == 0 {
-            return Err(FigureError::BadFps(fps));
-        }
-        Ok(FrameDelays {
-            fps: f64::from(fps),
-            ticks_per_second: f64::from(ticks_per_second),
-        })
-    }
-
-    /// When frame `frame` starts, in ticks from the first frame, rounded.
-    #[must_use]
-    pub fn start(&self, frame: u64) -> u64 {
-        (frame as f64 * self.ticks_per_second / self.fps).round() as u64
-    }
-
-    /// How long frame `frame` shows, in ticks.
-    #[must_use]
-    pub fn delay(&self, frame: u64) -> u64 {
-        self.start(frame + 1) - self.start(frame)
-    }
-}
 
 /// How a GIF is made.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -86,7 +56,7 @@ enum GifState<W: Write> {
 /// Writes a looping GIF frame by frame with one global palette.
 ///
 /// ```
-/// use toonbend::figure::{GifOptions, GifWriter};
+/// use toonbend::encode::{GifOptions, GifWriter};
 /// let mut frame = tiny_skia::Pixmap::new(8, 8).unwrap();
 /// let mut gif = GifWriter::new(Vec::new(), 8, 8, 24.0, GifOptions::default())?;
 /// for shade in [0u8, 128, 255] {
@@ -95,7 +65,7 @@ enum GifState<W: Write> {
 /// }
 /// let bytes = gif.finish()?;
 /// assert!(bytes.starts_with(b"GIF89a"));
-/// # Ok::<(), toonbend::figure::FigureError>(())
+/// # Ok::<(), toonbend::encode::EncodeError>(())
 /// ```
 pub struct GifWriter<W: Write> {
     width: u16,
@@ -106,6 +76,8 @@ pub struct GifWriter<W: Write> {
     state: GifState<W>,
     rgb: Vec<u8>,
     indices: Vec<u8>,
+    /// The frame encoder, for the writer's [`GifSharedEncoder`]s once the palette is built.
+    shared: Arc<OnceLock<GifFrameEncoder>>,
 }
 
 impl<W: Write> std::fmt::Debug for GifWriter<W> {
@@ -118,10 +90,10 @@ impl<W: Write> std::fmt::Debug for GifWriter<W> {
     }
 }
 
-fn gif_side(width: u32, height: u32) -> Result<(u16, u16), FigureError> {
+fn gif_side(width: u32, height: u32) -> Result<(u16, u16), EncodeError> {
     match (u16::try_from(width), u16::try_from(height)) {
         (Ok(w), Ok(h)) if w > 0 && h > 0 => Ok((w, h)),
-        _ => Err(FigureError::BadSize {
+        _ => Err(EncodeError::BadSize {
             width,
             height,
             reason: "a GIF side must be from 1 to 65535 pixels",
@@ -129,9 +101,9 @@ fn gif_side(width: u32, height: u32) -> Result<(u16, u16), FigureError> {
     }
 }
 
-fn check_fps_for_gif(fps: f32) -> Result<FrameDelays, FigureError> {
+fn check_fps_for_gif(fps: f32) -> Result<FrameDelays, EncodeError> {
     if fps > GIF_MAX_FPS {
-        return Err(FigureError::BadFps(fps));
+        return Err(EncodeError::BadFps(fps));
     }
     FrameDelays::new(fps, 100)
 }
@@ -139,7 +111,11 @@ fn check_fps_for_gif(fps: f32) -> Result<FrameDelays, FigureError> {
 impl<W: Write> GifWriter<W> {
     /// A GIF of `width` x `height` at `fps` (at most [`GIF_MAX_FPS`]), its palette built from
     /// the first `options.sample_frames` frames.
-    pub fn new(out: W, width: u32, height: u32, fps: f32, options: GifOptions) -> Result<Self, FigureError> {
+    ///
+    /// # Errors
+    /// [`EncodeError::BadSize`] for a side of 0 or above 65535, [`EncodeError::BadFps`], or
+    /// [`EncodeError::Gif`].
+    pub fn new(out: W, width: u32, height: u32, fps: f32, options: GifOptions) -> Result<Self, EncodeError> {
         let (w, h) = gif_side(width, height)?;
         Ok(GifWriter {
             width: w,
@@ -157,17 +133,21 @@ impl<W: Write> GifWriter<W> {
             },
             rgb: Vec::new(),
             indices: Vec::new(),
+            shared: Arc::default(),
         })
     }
 
     /// A GIF with a palette chosen by the caller: every frame is written as it comes.
+    ///
+    /// # Errors
+    /// As [`GifWriter::new`].
     pub fn with_palette(
         out: W,
         width: u32,
         height: u32,
         fps: f32,
         palette: Palette,
-    ) -> Result<Self, FigureError> {
+    ) -> Result<Self, EncodeError> {
         let (w, h) = gif_side(width, height)?;
         let mut writer = GifWriter {
             width: w,
@@ -178,6 +158,7 @@ impl<W: Write> GifWriter<W> {
             state: GifState::Broken,
             rgb: Vec::new(),
             indices: Vec::new(),
+            shared: Arc::default(),
         };
         writer.state = writer.start(out, PaletteMapper::new(palette))?;
         Ok(writer)
@@ -198,7 +179,7 @@ impl<W: Write> GifWriter<W> {
         }
     }
 
-    fn start(&self, out: W, mapper: PaletteMapper) -> Result<GifState<W>, FigureError> {
+    fn start(&self, out: W, mapper: PaletteMapper) -> Result<GifState<W>, EncodeError> {
         let mut encoder = gif::Encoder::new(out, self.width, self.height, &mapper.palette().to_rgb_bytes())?;
         encoder.set_repeat(gif::Repeat::Infinite)?;
         Ok(GifState::Writing {
@@ -208,30 +189,39 @@ impl<W: Write> GifWriter<W> {
     }
 
     /// Adds the next frame; it must be `width` x `height`.
-    pub fn push(&mut self, frame: &Pixmap) -> Result<(), FigureError> {
-        super::check_cell(
+    ///
+    /// # Errors
+    /// [`EncodeError::WrongFrameSize`], or a write that fails.
+    pub fn push(&mut self, frame: &Pixmap) -> Result<(), EncodeError> {
+        check_frame(
             || format!("GIF frame {}", self.frames),
             frame,
             u32::from(self.width),
             u32::from(self.height),
         )?;
-        composite_rgb(frame, self.options.matte, &mut self.rgb);
+        let mut rgb = std::mem::take(&mut self.rgb);
+        composite_rgb(frame, self.options.matte, &mut rgb);
+        self.push_rgb(rgb)
+    }
+
+    /// Adds the next frame composited over the matte (`width * height * 3` bytes): held for
+    /// the palette, or written (and its buffer kept for the next frame).
+    fn push_rgb(&mut self, rgb: Vec<u8>) -> Result<(), EncodeError> {
         let sample_full = match &mut self.state {
             GifState::Sampling { pending, builder, .. } => {
-                builder.add_rgb(&self.rgb);
-                pending.push(std::mem::take(&mut self.rgb));
+                builder.add_rgb(&rgb);
+                pending.push(rgb);
                 self.frames += 1;
                 pending.len() >= self.options.sample_frames
             }
             GifState::Writing { .. } => {
-                let rgb = std::mem::take(&mut self.rgb);
-                let written = self.write_rgb(&rgb);
+                let written = self.write_indexed_frame(&rgb, self.frames);
                 self.rgb = rgb;
                 written?;
                 self.frames += 1;
                 false
             }
-            GifState::Broken => return Err(broken()),
+            GifState::Broken => return Err(EncodeError::Broken),
         };
         if sample_full {
             self.flush_sample()?;
@@ -240,7 +230,7 @@ impl<W: Write> GifWriter<W> {
     }
 
     /// Builds the palette from the held frames and writes them.
-    fn flush_sample(&mut self) -> Result<(), FigureError> {
+    fn flush_sample(&mut self) -> Result<(), EncodeError> {
         if !matches!(self.state, GifState::Sampling { .. }) {
             return Ok(());
         }
@@ -260,13 +250,9 @@ impl<W: Write> GifWriter<W> {
         Ok(())
     }
 
-    fn write_rgb(&mut self, rgb: &[u8]) -> Result<(), FigureError> {
-        self.write_indexed_frame(rgb, self.frames)
-    }
-
-    fn write_indexed_frame(&mut self, rgb: &[u8], index: u64) -> Result<(), FigureError> {
+    fn write_indexed_frame(&mut self, rgb: &[u8], index: u64) -> Result<(), EncodeError> {
         let GifState::Writing { mapper, .. } = &mut self.state else {
-            return Err(broken());
+            return Err(EncodeError::Broken);
         };
         mapper.map_rgb(rgb, &mut self.indices);
         let lzw = lzw_frame(&self.indices);
@@ -275,9 +261,9 @@ impl<W: Write> GifWriter<W> {
 
     /// Writes a compressed frame as frame `index`. Every frame goes through here, whoever
     /// compressed it, so the bytes do not depend on where the work was done.
-    fn write_lzw(&mut self, lzw: Vec<u8>, index: u64) -> Result<(), FigureError> {
+    fn write_lzw(&mut self, lzw: Vec<u8>, index: u64) -> Result<(), EncodeError> {
         let GifState::Writing { encoder, .. } = &mut self.state else {
-            return Err(broken());
+            return Err(EncodeError::Broken);
         };
         let delay = u16::try_from(self.delays.delay(index)).unwrap_or(u16::MAX);
         let frame = gif::Frame {
@@ -311,9 +297,12 @@ impl<W: Write> GifWriter<W> {
 
     /// Adds the next frame, encoded by an encoder from [`GifWriter::frame_encoder`] of this
     /// writer. The file is the same, byte for byte, as if the frame had been pushed.
-    pub fn push_encoded(&mut self, frame: EncodedGifFrame) -> Result<(), FigureError> {
+    ///
+    /// # Errors
+    /// [`EncodeError::WrongFrameSize`], [`EncodeError::NoPalette`], or a write that fails.
+    pub fn push_encoded(&mut self, frame: EncodedGifFrame) -> Result<(), EncodeError> {
         if (frame.width, frame.height) != (self.width, self.height) {
-            return Err(FigureError::WrongCellSize {
+            return Err(EncodeError::WrongFrameSize {
                 what: format!("encoded GIF frame {}", self.frames),
                 want_w: u32::from(self.width),
                 want_h: u32::from(self.height),
@@ -322,9 +311,7 @@ impl<W: Write> GifWriter<W> {
             });
         }
         if !matches!(self.state, GifState::Writing { .. }) {
-            return Err(FigureError::Io(std::io::Error::other(
-                "an encoded GIF frame came before the palette was built",
-            )));
+            return Err(EncodeError::NoPalette);
         }
         self.write_lzw(frame.lzw, self.frames)?;
         self.frames += 1;
@@ -332,14 +319,17 @@ impl<W: Write> GifWriter<W> {
     }
 
     /// Writes what is held, ends the file and returns the output.
-    pub fn finish(mut self) -> Result<W, FigureError> {
+    ///
+    /// # Errors
+    /// [`EncodeError::Empty`] when no frame was pushed, or a write that fails.
+    pub fn finish(mut self) -> Result<W, EncodeError> {
         if self.frames == 0 {
-            return Err(FigureError::Empty("a GIF needs at least one frame"));
+            return Err(EncodeError::Empty("a GIF needs at least one frame"));
         }
         self.flush_sample()?;
         match std::mem::replace(&mut self.state, GifState::Broken) {
             GifState::Writing { encoder, .. } => Ok(encoder.into_inner()?),
-            _ => Err(broken()),
+            _ => Err(EncodeError::Broken),
         }
     }
 }
@@ -376,8 +366,11 @@ pub struct EncodedGifFrame {
 
 impl GifFrameEncoder {
     /// Encodes one frame of the writer's size.
-    pub fn encode(&mut self, frame: &Pixmap) -> Result<EncodedGifFrame, FigureError> {
-        super::check_cell(
+    ///
+    /// # Errors
+    /// [`EncodeError::WrongFrameSize`].
+    pub fn encode(&mut self, frame: &Pixmap) -> Result<EncodedGifFrame, EncodeError> {
+        check_frame(
             || "a GIF frame".to_string(),
             frame,
             u32::from(self.width),
@@ -403,14 +396,8 @@ fn lzw_frame(indices: &[u8]) -> Vec<u8> {
     frame.buffer.into_owned()
 }
 
-fn broken() -> FigureError {
-    FigureError::Io(std::io::Error::other(
-        "the GIF writer failed earlier and cannot continue",
-    ))
-}
-
 /// The pixmap's colours over `matte`, as `r, g, b, ...` (exact for opaque pixels).
-fn composite_rgb(frame: &Pixmap, matte: [u8; 3], out: &mut Vec<u8>) {
+pub(super) fn composite_rgb(frame: &Pixmap, matte: [u8; 3], out: &mut Vec<u8>) {
     out.clear();
     out.reserve(frame.pixels().len() * 3);
     for p in frame.pixels() {
@@ -423,128 +410,98 @@ fn composite_rgb(frame: &Pixmap, matte: [u8; 3], out: &mut Vec<u8>) {
     }
 }
 
-/// Writes a looping, lossless APNG frame by frame (8-bit RGBA, straight alpha).
-///
-/// The frame count is part of the APNG header, so it is given up front.
-pub struct ApngWriter<W: Write> {
-    writer: png::Writer<W>,
-    width: u32,
-    height: u32,
-    declared: u32,
-    written: u32,
-    delay: ApngDelay,
-    rgba: Vec<u8>,
+/// A frame on its way to a [`GifWriter`] driven as a [`FrameSink`]: mapped and compressed
+/// when the palette was known where it was drawn, else composited and left for the writer.
+#[derive(Clone, Debug)]
+pub struct GifFrame(GifFrameKind);
+
+#[derive(Clone, Debug)]
+enum GifFrameKind {
+    /// Composited over the matte, for the palette's sample or for the writer to map.
+    Rgb { width: u16, height: u16, rgb: Vec<u8> },
+    /// Ready to write.
+    Encoded(EncodedGifFrame),
 }
 
-impl<W: Write> std::fmt::Debug for ApngWriter<W> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ApngWriter")
-            .field("width", &self.width)
-            .field("height", &self.height)
-            .field("declared", &self.declared)
-            .field("written", &self.written)
-            .finish_non_exhaustive()
-    }
+/// A drawing thread's half of a [`GifWriter`]: composites frames until the writer's palette
+/// is built, then maps and compresses them too, with its own copy of the
+/// [`GifFrameEncoder`] the writer shares.
+#[derive(Clone, Debug)]
+pub struct GifSharedEncoder {
+    shared: Arc<OnceLock<GifFrameEncoder>>,
+    local: Option<GifFrameEncoder>,
+    width: u16,
+    height: u16,
+    matte: [u8; 3],
 }
 
-/// An integer frame rate is exact as `1/fps`; any other is counted in milliseconds.
-#[derive(Clone, Copy, Debug)]
-enum ApngDelay {
-    PerFrame(u16),
-    Millis(FrameDelays),
-}
+impl FrameEncoder for GifSharedEncoder {
+    type Encoded = GifFrame;
 
-impl ApngDelay {
-    fn new(fps: f32) -> Result<ApngDelay, FigureError> {
-        let delays = FrameDelays::new(fps, 1000)?;
-        if fps.fract() == 0.0 && fps <= f32::from(u16::MAX) {
-            Ok(ApngDelay::PerFrame(fps as u16))
-        } else {
-            Ok(ApngDelay::Millis(delays))
+    fn encode(&mut self, frame: usize, pixmap: &Pixmap) -> Result<GifFrame, EncodeError> {
+        if self.local.is_none() {
+            self.local = self.shared.get().cloned();
         }
-    }
-
-    /// The `(numerator, denominator)` of frame `frame`'s delay in seconds.
-    fn fraction(self, frame: u64) -> (u16, u16) {
-        match self {
-            ApngDelay::PerFrame(fps) => (1, fps),
-            ApngDelay::Millis(d) => (u16::try_from(d.delay(frame)).unwrap_or(u16::MAX), 1000),
+        if let Some(encoder) = &mut self.local {
+            return Ok(GifFrame(GifFrameKind::Encoded(encoder.encode(pixmap)?)));
         }
-    }
-}
-
-impl<W: Write> ApngWriter<W> {
-    /// An APNG of `frames` frames of `width` x `height` at `fps`.
-    pub fn new(out: W, width: u32, height: u32, fps: f32, frames: u32) -> Result<Self, FigureError> {
-        if width == 0 || height == 0 || width > i32::MAX as u32 || height > i32::MAX as u32 {
-            return Err(FigureError::BadSize {
-                width,
-                height,
-                reason: "a PNG side must be from 1 to 2^31 - 1 pixels",
-            });
-        }
-        if frames == 0 {
-            return Err(FigureError::Empty("an APNG needs at least one frame"));
-        }
-        let delay = ApngDelay::new(fps)?;
-        let mut encoder = png::Encoder::new(out, width, height);
-        encoder.set_color(png::ColorType::Rgba);
-        encoder.set_depth(png::BitDepth::Eight);
-        encoder.set_compression(png::Compression::Balanced);
-        encoder.set_animated(frames, 0)?;
-        let (num, den) = delay.fraction(0);
-        encoder.set_frame_delay(num, den)?;
-        Ok(ApngWriter {
-            writer: encoder.write_header()?,
-            width,
-            height,
-            declared: frames,
-            written: 0,
-            delay,
-            rgba: Vec::new(),
-        })
-    }
-
-    /// Adds the next frame; it must be `width` x `height`.
-    pub fn push(&mut self, frame: &Pixmap) -> Result<(), FigureError> {
-        super::check_cell(
-            || format!("APNG frame {}", self.written),
-            frame,
-            self.width,
-            self.height,
+        let (width, height) = (self.width, self.height);
+        check_frame(
+            || format!("GIF frame {frame}"),
+            pixmap,
+            u32::from(width),
+            u32::from(height),
         )?;
-        if self.written >= self.declared {
-            return Err(FigureError::FrameCount {
-                declared: self.declared,
-                got: self.written + 1,
-            });
-        }
-        let (num, den) = self.delay.fraction(u64::from(self.written));
-        self.writer.set_frame_delay(num, den)?;
-        self.rgba.clear();
-        for p in frame.pixels() {
-            let c = p.demultiply();
-            self.rgba
-                .extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
-        }
-        self.writer.write_image_data(&self.rgba)?;
-        self.written += 1;
-        Ok(())
-    }
-
-    /// Ends the file; an error when fewer frames were pushed than declared.
-    pub fn finish(self) -> Result<(), FigureError> {
-        if self.written != self.declared {
-            return Err(FigureError::FrameCount {
-                declared: self.declared,
-                got: self.written,
-            });
-        }
-        self.writer.finish()?;
-        Ok(())
+        let mut rgb = Vec::new();
+        composite_rgb(pixmap, self.matte, &mut rgb);
+        Ok(GifFrame(GifFrameKind::Rgb { width, height, rgb }))
     }
 }
 
-#[cfg(test)]
-#[path = "anim_out_tests.rs"]
-mod tests;
+impl<W: Write> GifWriter<W> {
+    /// Hands the frame encoder to the writer's [`GifSharedEncoder`]s once there is one.
+    fn share_palette(&self) {
+        if self.shared.get().is_none()
+            && let Some(encoder) = self.frame_encoder()
+        {
+            let _ = self.shared.set(encoder);
+        }
+    }
+}
+
+/// Frames encoded on the drawing threads: the first `sample_frames` composited there and
+/// held for the palette, every later one mapped and compressed there too. The file is the
+/// same, byte for byte, as if every frame had been [pushed](GifWriter::push).
+impl<W: Write + Send> FrameSink for GifWriter<W> {
+    type Encoded = GifFrame;
+    type Encoder = GifSharedEncoder;
+
+    fn encoder(&self) -> GifSharedEncoder {
+        self.share_palette();
+        GifSharedEncoder {
+            shared: Arc::clone(&self.shared),
+            local: None,
+            width: self.width,
+            height: self.height,
+            matte: self.options.matte,
+        }
+    }
+
+    fn accept(&mut self, _: usize, frame: GifFrame) -> Result<(), EncodeError> {
+        match frame.0 {
+            GifFrameKind::Encoded(encoded) => self.push_encoded(encoded)?,
+            GifFrameKind::Rgb { width, height, rgb } => {
+                if (width, height) != (self.width, self.height) {
+                    return Err(EncodeError::ForeignFrame);
+                }
+                self.push_rgb(rgb)?;
+            }
+        }
+        self.share_palette();
+        Ok(())
+    }
+
+    fn finish(self) -> Result<(), EncodeError> {
+        GifWriter::finish(self).map(drop)
+    }
+}

@@ -1,28 +1,79 @@
-//! PNG encoding of a rendered pixmap, with the `png` crate.
+//! One frame as PNG bytes, with the `png` crate: RGB when every pixel is opaque, RGBA
+//! (demultiplied) otherwise, at the compression asked for. Every command that writes a PNG
+//! comes here, so the same pixels give the same bytes whichever wrote them.
 
 use tiny_skia::Pixmap;
 
-use super::RenderError;
+use super::EncodeError;
 
-/// How hard the PNG encoder works.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// How hard the PNG encoder works, named as on the command line: `fast`, `default`, `best`
+/// ([`FromStr`](std::str::FromStr) and [`Display`](std::fmt::Display) use these words).
+///
+/// `PngCompression::default()` is [`PngCompression::Fast`]; the variant
+/// [`PngCompression::Default`] is zlib's default level, named after the flag's word.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum PngCompression {
-    /// fdeflate's fast mode with the Up filter: quick, and small for flat cartoon frames.
+    /// fdeflate's fast mode with the Up filter: quick, and small for flat cartoon frames
+    /// (`fast`).
     #[default]
     Fast,
-    /// Balanced zlib compression with adaptive filters (`--png-compression default`).
-    Balanced,
-    /// The smallest files, slowly (`--png-compression best`).
-    High,
+    /// zlib's balanced level with adaptive filters (`default`).
+    Default,
+    /// The smallest files, slowly (`best`).
+    Best,
+}
+
+impl PngCompression {
+    /// Every level, fastest first.
+    pub const ALL: [PngCompression; 3] = [
+        PngCompression::Fast,
+        PngCompression::Default,
+        PngCompression::Best,
+    ];
+
+    /// The level's word: `fast`, `default` or `best`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            PngCompression::Fast => "fast",
+            PngCompression::Default => "default",
+            PngCompression::Best => "best",
+        }
+    }
+}
+
+impl std::fmt::Display for PngCompression {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A word that names no [`PngCompression`].
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("expected fast, default or best, found \"{found}\"")]
+pub struct ParsePngCompressionError {
+    /// The word given.
+    pub found: String,
+}
+
+impl std::str::FromStr for PngCompression {
+    type Err = ParsePngCompressionError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        PngCompression::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| ParsePngCompressionError { found: s.to_string() })
+    }
 }
 
 /// Encodes a pixmap as an 8-bit PNG: RGB when every pixel is opaque, RGBA otherwise
 /// (demultiplied). The same pixels always give the same bytes.
 ///
 /// # Errors
-/// [`RenderError::Encode`] if the encoder fails (it writes to memory, so only on a size it
+/// [`EncodeError::Png`] if the encoder fails (it writes to memory, so only on a size it
 /// cannot represent).
-pub fn encode_png(pixmap: &Pixmap, compression: PngCompression) -> Result<Vec<u8>, RenderError> {
+pub fn encode_png(pixmap: &Pixmap, compression: PngCompression) -> Result<Vec<u8>, EncodeError> {
     let mut out = Vec::new();
     encode_png_into(pixmap, compression, &mut Vec::new(), &mut out)?;
     Ok(out)
@@ -38,7 +89,7 @@ pub fn encode_png_into(
     compression: PngCompression,
     pixels: &mut Vec<u8>,
     out: &mut Vec<u8>,
-) -> Result<(), RenderError> {
+) -> Result<(), EncodeError> {
     let opaque = straight_rgb(pixmap, pixels) || {
         straight_rgba(pixmap, pixels);
         false
@@ -57,13 +108,49 @@ pub fn encode_png_into(
             enc.set_compression(png::Compression::Fast);
             enc.set_filter(png::Filter::Up);
         }
-        PngCompression::Balanced => enc.set_compression(png::Compression::Balanced),
-        PngCompression::High => enc.set_compression(png::Compression::High),
+        PngCompression::Default => enc.set_compression(png::Compression::Balanced),
+        PngCompression::Best => enc.set_compression(png::Compression::High),
     }
-    let fail = |e: png::EncodingError| RenderError::Encode(e.to_string());
-    let mut writer = enc.write_header().map_err(fail)?;
-    writer.write_image_data(pixels).map_err(fail)?;
-    writer.finish().map_err(fail)
+    let mut writer = enc.write_header()?;
+    writer.write_image_data(pixels)?;
+    writer.finish()?;
+    Ok(())
+}
+
+/// A PNG encoder that keeps its buffers from frame to frame: after the first frame of a size,
+/// encoding allocates nothing.
+#[derive(Clone, Debug, Default)]
+pub struct PngEncoder {
+    /// The level every frame is encoded at.
+    pub compression: PngCompression,
+    pixels: Vec<u8>,
+    png: Vec<u8>,
+}
+
+impl PngEncoder {
+    /// An encoder at `compression`, its buffers empty.
+    #[must_use]
+    pub fn new(compression: PngCompression) -> PngEncoder {
+        PngEncoder {
+            compression,
+            ..PngEncoder::default()
+        }
+    }
+
+    /// Encodes `pixmap` as [`encode_png`] does; the bytes stay until the next frame.
+    ///
+    /// # Errors
+    /// As [`encode_png`].
+    pub fn encode(&mut self, pixmap: &Pixmap) -> Result<&[u8], EncodeError> {
+        encode_png_into(pixmap, self.compression, &mut self.pixels, &mut self.png)?;
+        Ok(&self.png)
+    }
+
+    /// The last frame's PNG bytes (empty before the first).
+    #[must_use]
+    pub fn bytes(&self) -> &[u8] {
+        &self.png
+    }
 }
 
 /// The pixmap as `r, g, b, ...` into `out`, and whether every pixel is opaque (when one is
@@ -116,8 +203,8 @@ fn rgb_row(src: &[u8], dst: &mut [u8]) -> bool {
     alpha == 255
 }
 
-/// The pixmap demultiplied as `r, g, b, a, ...` into `out`.
-fn straight_rgba(pixmap: &Pixmap, out: &mut Vec<u8>) {
+/// The pixmap demultiplied as `r, g, b, a, ...` into `out` (cleared first).
+pub(super) fn straight_rgba(pixmap: &Pixmap, out: &mut Vec<u8>) {
     out.clear();
     out.reserve(pixmap.data().len());
     for p in pixmap.pixels() {
@@ -150,7 +237,7 @@ mod tests {
         assert_eq!(data.len(), 3 * 2 * 3);
 
         p.fill(tiny_skia::Color::from_rgba8(200, 100, 0, 128));
-        let (kind, data) = decode(&encode_png(&p, PngCompression::High).unwrap());
+        let (kind, data) = decode(&encode_png(&p, PngCompression::Best).unwrap());
         assert_eq!(kind, png::ColorType::Rgba);
         assert_eq!(data[3], 128);
         assert!(
@@ -169,11 +256,7 @@ mod tests {
         let (mut pixels, mut out) = (Vec::new(), Vec::new());
         // Each encoding after another of another size and kind.
         for p in [&translucent, &opaque, &translucent, &opaque] {
-            for c in [
-                PngCompression::Fast,
-                PngCompression::Balanced,
-                PngCompression::High,
-            ] {
+            for c in PngCompression::ALL {
                 encode_png_into(p, c, &mut pixels, &mut out).unwrap();
                 assert_eq!(out, encode_png(p, c).unwrap());
             }
@@ -221,5 +304,34 @@ mod tests {
             encode_png(&p, PngCompression::Fast).unwrap(),
             encode_png(&p.clone(), PngCompression::Fast).unwrap()
         );
+    }
+
+    #[test]
+    fn a_kept_encoder_gives_the_bytes_of_encode_png() {
+        let mut encoder = PngEncoder::new(PngCompression::Best);
+        assert!(encoder.bytes().is_empty());
+        for (side, alpha) in [(6, 255), (3, 90), (6, 255)] {
+            let mut p = Pixmap::new(side, side + 1).unwrap();
+            p.fill(tiny_skia::Color::from_rgba8(40, 50, 60, alpha));
+            let fresh = encode_png(&p, PngCompression::Best).unwrap();
+            assert_eq!(encoder.encode(&p).unwrap(), &fresh[..]);
+            assert_eq!(encoder.bytes(), &fresh[..]);
+        }
+    }
+
+    #[test]
+    fn compression_levels_are_named_by_the_command_line_words() {
+        for (word, level) in [
+            ("fast", PngCompression::Fast),
+            ("default", PngCompression::Default),
+            ("best", PngCompression::Best),
+        ] {
+            assert_eq!(word.parse::<PngCompression>(), Ok(level));
+            assert_eq!(level.to_string(), word);
+        }
+        assert_eq!(PngCompression::default(), PngCompression::Fast);
+        let e = "Fast".parse::<PngCompression>().unwrap_err();
+        assert_eq!(e.to_string(), "expected fast, default or best, found \"Fast\"");
+        assert!("balanced".parse::<PngCompression>().is_err());
     }
 }

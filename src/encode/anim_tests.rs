@@ -1,5 +1,6 @@
+use super::gif_writer::composite_rgb;
 use super::*;
-use tiny_skia::{Color, Paint, Rect, Transform};
+use tiny_skia::{Color, Paint, Pixmap, Rect, Transform};
 
 /// A cartoon-like frame: paper background, a moving disc with an anti-aliased edge, a bar.
 fn frame(i: u32, w: u32, h: u32) -> Pixmap {
@@ -47,23 +48,6 @@ fn max_err(a: &[[u8; 3]], b: &[[u8; 3]]) -> (u8, f64) {
         }
     }
     (worst, sum as f64 / (a.len() * 3) as f64)
-}
-
-#[test]
-fn delays_add_up_to_the_clip_length() {
-    let d = FrameDelays::new(24.0, 100).unwrap();
-    let delays: Vec<u64> = (0..24).map(|i| d.delay(i)).collect();
-    assert_eq!(delays.iter().sum::<u64>(), 100);
-    assert!(delays.iter().all(|&x| x == 4 || x == 5), "{delays:?}");
-    // Over any stretch the total stays within one tick of the truth.
-    let d = FrameDelays::new(30.0, 100).unwrap();
-    let total: u64 = (0..90).map(|i| d.delay(i)).sum();
-    assert_eq!(total, 300);
-    let d = FrameDelays::new(23.976, 1000).unwrap();
-    let total: u64 = (0..1000).map(|i| d.delay(i)).sum();
-    assert!((total as f64 - 1000.0 * 1000.0 / 23.976).abs() <= 0.5 + 1e-9);
-    assert!(FrameDelays::new(0.0, 100).is_err());
-    assert!(FrameDelays::new(f32::NAN, 100).is_err());
 }
 
 #[test]
@@ -141,22 +125,22 @@ fn a_caller_palette_is_used_as_given() {
 fn gif_rejects_bad_sizes_frames_and_rates() {
     assert!(matches!(
         GifWriter::new(Vec::new(), 0, 5, 24.0, GifOptions::default()),
-        Err(FigureError::BadSize { .. })
+        Err(EncodeError::BadSize { .. })
     ));
     assert!(matches!(
         GifWriter::new(Vec::new(), 70000, 5, 24.0, GifOptions::default()),
-        Err(FigureError::BadSize { .. })
+        Err(EncodeError::BadSize { .. })
     ));
     assert!(matches!(
         GifWriter::new(Vec::new(), 5, 5, 60.0, GifOptions::default()),
-        Err(FigureError::BadFps(_))
+        Err(EncodeError::BadFps(_))
     ));
     let mut g = GifWriter::new(Vec::new(), 5, 5, 24.0, GifOptions::default()).unwrap();
     assert!(matches!(
         g.push(&Pixmap::new(6, 5).unwrap()),
-        Err(FigureError::WrongCellSize { .. })
+        Err(EncodeError::WrongFrameSize { .. })
     ));
-    assert!(matches!(g.finish(), Err(FigureError::Empty(_))));
+    assert!(matches!(g.finish(), Err(EncodeError::Empty(_))));
 }
 
 #[test]
@@ -231,11 +215,11 @@ fn apng_counts_its_frames() {
     out.push(&f).unwrap();
     assert!(matches!(
         out.finish(),
-        Err(FigureError::FrameCount { declared: 2, got: 1 })
+        Err(EncodeError::FrameCount { declared: 2, got: 1 })
     ));
     let mut out = ApngWriter::new(Vec::new(), 4, 4, 24.0, 1).unwrap();
     out.push(&f).unwrap();
-    assert!(matches!(out.push(&f), Err(FigureError::FrameCount { .. })));
+    assert!(matches!(out.push(&f), Err(EncodeError::FrameCount { .. })));
     assert!(ApngWriter::new(Vec::new(), 4, 4, 24.0, 0).is_err());
     assert!(ApngWriter::new(Vec::new(), 4, 4, -1.0, 3).is_err());
 }
@@ -280,8 +264,107 @@ fn an_encoded_frame_of_another_size_or_before_the_palette_is_refused() {
     let encoded = big.frame_encoder().unwrap().encode(&frame(1, 16, 8)).unwrap();
     assert!(matches!(
         small.push_encoded(encoded.clone()),
-        Err(FigureError::WrongCellSize { .. })
+        Err(EncodeError::WrongFrameSize { .. })
     ));
     let mut waiting = GifWriter::new(Vec::new(), 16, 8, 24.0, GifOptions::default()).unwrap();
     assert!(waiting.push_encoded(encoded).is_err());
+}
+
+/// Frames encoded in chunks of `window` on two encoders (as two threads would) and accepted
+/// in order after each chunk: some are encoded before the palette is shared and accepted
+/// after it is built.
+fn through_the_sink<S: FrameSink>(mut sink: S, frames: &[Pixmap], window: usize) -> Result<(), EncodeError> {
+    let prototype = sink.encoder();
+    let mut encoders = [prototype.clone(), prototype];
+    for (c, chunk) in frames.chunks(window).enumerate() {
+        let mut encoded = Vec::new();
+        for (i, f) in chunk.iter().enumerate() {
+            let t = c * window + i;
+            encoded.push(encoders[t % 2].encode(t, f)?);
+        }
+        for (i, e) in encoded.into_iter().enumerate() {
+            sink.accept(c * window + i, e)?;
+        }
+    }
+    sink.finish()
+}
+
+#[test]
+fn a_gif_driven_as_a_sink_is_the_gif_of_pushed_frames() {
+    let (w, h) = (40, 24);
+    let frames: Vec<Pixmap> = (0..11).map(|i| frame(i, w, h)).collect();
+    let options = GifOptions {
+        sample_frames: 4,
+        ..GifOptions::default()
+    };
+    let mut pushed = GifWriter::new(Vec::new(), w, h, 24.0, options).unwrap();
+    for f in &frames {
+        pushed.push(f).unwrap();
+    }
+    let pushed = pushed.finish().unwrap();
+    for window in [1, 3, 5, 16] {
+        let mut bytes = Vec::new();
+        through_the_sink(
+            GifWriter::new(&mut bytes, w, h, 24.0, options).unwrap(),
+            &frames,
+            window,
+        )
+        .unwrap();
+        assert!(bytes == pushed, "window {window}");
+    }
+    // With a palette from the start every frame is encoded away from the writer.
+    let palette = Palette::new(vec![[0xf6, 0xf1, 0xe7], [0xd9, 0x48, 0x3b], [0x2f, 0x4b, 0x8f]]).unwrap();
+    let mut pushed = GifWriter::with_palette(Vec::new(), w, h, 24.0, palette.clone()).unwrap();
+    for f in &frames {
+        pushed.push(f).unwrap();
+    }
+    let mut bytes = Vec::new();
+    let sink = GifWriter::with_palette(&mut bytes, w, h, 24.0, palette).unwrap();
+    through_the_sink(sink, &frames, 4).unwrap();
+    assert!(bytes == pushed.finish().unwrap());
+}
+
+#[test]
+fn an_apng_driven_as_a_sink_is_the_apng_of_pushed_frames() {
+    let (w, h) = (30, 20);
+    let frames: Vec<Pixmap> = (0..5).map(|i| frame(i, w, h)).collect();
+    let mut pushed = Vec::new();
+    let mut out = ApngWriter::new(&mut pushed, w, h, 12.5, 5).unwrap();
+    for f in &frames {
+        out.push(f).unwrap();
+    }
+    out.finish().unwrap();
+    let mut bytes = Vec::new();
+    through_the_sink(ApngWriter::new(&mut bytes, w, h, 12.5, 5).unwrap(), &frames, 2).unwrap();
+    assert!(bytes == pushed);
+    // One frame short is refused at the end.
+    let short = through_the_sink(ApngWriter::new(Vec::new(), w, h, 12.5, 6).unwrap(), &frames, 2);
+    assert!(matches!(
+        short,
+        Err(EncodeError::FrameCount { declared: 6, got: 5 })
+    ));
+}
+
+#[test]
+fn a_sink_refuses_frames_of_another_size_from_its_encoders_and_from_others() {
+    let (mut gif, other) = (
+        GifWriter::new(Vec::new(), 8, 8, 24.0, GifOptions::default()).unwrap(),
+        GifWriter::new(Vec::new(), 9, 8, 24.0, GifOptions::default()).unwrap(),
+    );
+    assert!(matches!(
+        gif.encoder().encode(0, &frame(0, 9, 8)),
+        Err(EncodeError::WrongFrameSize { .. })
+    ));
+    let foreign = other.encoder().encode(0, &frame(0, 9, 8)).unwrap();
+    assert!(matches!(gif.accept(0, foreign), Err(EncodeError::ForeignFrame)));
+    let (mut apng, other) = (
+        ApngWriter::new(Vec::new(), 8, 8, 24.0, 1).unwrap(),
+        ApngWriter::new(Vec::new(), 8, 9, 24.0, 1).unwrap(),
+    );
+    assert!(matches!(
+        apng.encoder().encode(0, &frame(0, 8, 9)),
+        Err(EncodeError::WrongFrameSize { .. })
+    ));
+    let foreign = other.encoder().encode(0, &frame(0, 8, 9)).unwrap();
+    assert!(matches!(apng.accept(0, foreign), Err(EncodeError::ForeignFrame)));
 }
