@@ -154,16 +154,23 @@ fn transparent_pixels_show_the_matte() {
     assert_eq!(&rgb[3..], &[105, 10, 15]);
 }
 
+/// The APNG of `frames` (all of one size) pushed one by one at `fps`.
+fn pushed_apng(frames: &[Pixmap], fps: f32) -> Vec<u8> {
+    let mut bytes = Vec::new();
+    let (w, h) = (frames[0].width(), frames[0].height());
+    let mut out = ApngWriter::new(&mut bytes, w, h, fps, frames.len() as u32).unwrap();
+    for f in frames {
+        out.push(f).unwrap();
+    }
+    out.finish().unwrap();
+    bytes
+}
+
 #[test]
 fn apng_round_trips_losslessly_with_its_delays() {
     let (w, h) = (48, 32);
     let frames: Vec<Pixmap> = (0..5).map(|i| frame(i, w, h)).collect();
-    let mut bytes = Vec::new();
-    let mut out = ApngWriter::new(&mut bytes, w, h, 24.0, 5).unwrap();
-    for f in &frames {
-        out.push(f).unwrap();
-    }
-    out.finish().unwrap();
+    let bytes = pushed_apng(&frames, 24.0);
 
     let mut reader = png::Decoder::new(std::io::Cursor::new(&bytes))
         .read_info()
@@ -289,6 +296,14 @@ fn through_the_sink<S: FrameSink>(mut sink: S, frames: &[Pixmap], window: usize)
     sink.finish()
 }
 
+/// The GIF of `frames` pushed one by one into `gif`.
+fn pushed_gif(mut gif: GifWriter<Vec<u8>>, frames: &[Pixmap]) -> Vec<u8> {
+    for f in frames {
+        gif.push(f).unwrap();
+    }
+    gif.finish().unwrap()
+}
+
 #[test]
 fn a_gif_driven_as_a_sink_is_the_gif_of_pushed_frames() {
     let (w, h) = (40, 24);
@@ -297,11 +312,7 @@ fn a_gif_driven_as_a_sink_is_the_gif_of_pushed_frames() {
         sample_frames: 4,
         ..GifOptions::default()
     };
-    let mut pushed = GifWriter::new(Vec::new(), w, h, 24.0, options).unwrap();
-    for f in &frames {
-        pushed.push(f).unwrap();
-    }
-    let pushed = pushed.finish().unwrap();
+    let pushed = pushed_gif(GifWriter::new(Vec::new(), w, h, 24.0, options).unwrap(), &frames);
     for window in [1, 3, 5, 16] {
         let mut bytes = Vec::new();
         through_the_sink(
@@ -314,26 +325,21 @@ fn a_gif_driven_as_a_sink_is_the_gif_of_pushed_frames() {
     }
     // With a palette from the start every frame is encoded away from the writer.
     let palette = Palette::new(vec![[0xf6, 0xf1, 0xe7], [0xd9, 0x48, 0x3b], [0x2f, 0x4b, 0x8f]]).unwrap();
-    let mut pushed = GifWriter::with_palette(Vec::new(), w, h, 24.0, palette.clone()).unwrap();
-    for f in &frames {
-        pushed.push(f).unwrap();
-    }
+    let pushed = pushed_gif(
+        GifWriter::with_palette(Vec::new(), w, h, 24.0, palette.clone()).unwrap(),
+        &frames,
+    );
     let mut bytes = Vec::new();
     let sink = GifWriter::with_palette(&mut bytes, w, h, 24.0, palette).unwrap();
     through_the_sink(sink, &frames, 4).unwrap();
-    assert!(bytes == pushed.finish().unwrap());
+    assert!(bytes == pushed);
 }
 
 #[test]
 fn an_apng_driven_as_a_sink_is_the_apng_of_pushed_frames() {
     let (w, h) = (30, 20);
     let frames: Vec<Pixmap> = (0..5).map(|i| frame(i, w, h)).collect();
-    let mut pushed = Vec::new();
-    let mut out = ApngWriter::new(&mut pushed, w, h, 12.5, 5).unwrap();
-    for f in &frames {
-        out.push(f).unwrap();
-    }
-    out.finish().unwrap();
+    let pushed = pushed_apng(&frames, 12.5);
     let mut bytes = Vec::new();
     through_the_sink(ApngWriter::new(&mut bytes, w, h, 12.5, 5).unwrap(), &frames, 2).unwrap();
     assert!(bytes == pushed);

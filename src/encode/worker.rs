@@ -53,23 +53,18 @@ mod tests {
     use crate::solve::SolveOptions;
 
     #[test]
-    fn a_reused_worker_encodes_the_bytes_of_a_fresh_render() {
-        let rig = crate::Rig::from_json(include_str!("../../examples/walk_cycle/walker.json")).unwrap();
-        let clip = rig.clip_id("walk").unwrap();
-        let settings = RenderSettings {
-            width: 80,
-            height: 96,
-            ..RenderSettings::default()
-        };
-        let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).unwrap();
-        let mut w = PngFrameWorker::new(&r, PngCompression::Fast).unwrap();
-        // Out of order, so that every frame follows one with other art in the buffers.
-        for t in [17, 3, 27, 0, 9, 3] {
-            w.render(&r, t).unwrap();
-            let png = w.encode().unwrap().to_vec();
-            let fresh = encode_png(&r.frame_pixmap(t).unwrap(), PngCompression::Fast).unwrap();
-            assert_eq!(png, fresh, "frame {t}");
-            assert_eq!(w.png.bytes(), &fresh[..]);
+    fn the_worker_encodes_what_it_drew_at_its_compression() {
+        let rig = crate::bench::limb_rig(2, 8).unwrap();
+        let clip = rig.clip_id("swing").unwrap();
+        let cell = RenderSettings::cell(48, 40);
+        let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &cell).unwrap();
+        let mut w = PngFrameWorker::new(&r, PngCompression::Best).unwrap();
+        // A second frame into the buffers of the first.
+        for t in [5, 1] {
+            let drawn = w.render(&r, t).unwrap().clone();
+            assert_eq!(drawn.data(), r.frame_pixmap(t).unwrap().data(), "frame {t}");
+            let want = encode_png(&drawn, PngCompression::Best).unwrap();
+            assert_eq!(w.encode().unwrap(), &want[..], "frame {t}");
         }
     }
 }

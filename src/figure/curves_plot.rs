@@ -434,11 +434,8 @@ mod tests {
 
     #[test]
     fn the_pixmap_holds_the_rgb_plot_opaque_and_a_bad_plot_is_refused() {
-        let plot = CurvePlot {
-            width: 400,
-            height: 300,
-            ..CurvePlot::default()
-        };
+        let mut plot = CurvePlot::default();
+        (plot.width, plot.height) = super::super::curves::MIN_PLOT_SIZE;
         let rgb = plot_curves_rgb(&plot).unwrap();
         let pixmap = plot_curves(&plot).unwrap();
         assert_eq!((pixmap.width(), pixmap.height()), (400, 300));
@@ -451,10 +448,7 @@ mod tests {
             })
             .collect();
         assert!(got == rgb, "the pixmap's colours are the plot's");
-        let small = CurvePlot {
-            width: 100,
-            ..CurvePlot::default()
-        };
-        assert!(matches!(plot_curves(&small), Err(FigureError::BadSize { .. })));
+        plot.width -= 1;
+        assert!(matches!(plot_curves(&plot), Err(FigureError::BadSize { .. })));
     }
 }

@@ -145,3 +145,40 @@ fn a_larger_b_max_moves_more_of_the_picture() {
         "{moved:?}"
     );
 }
+
+/// The pixels of a PNG file as a pixmap.
+fn decoded(bytes: &[u8]) -> Pixmap {
+    let img = image::load_from_memory(bytes).unwrap().to_rgba8();
+    let mut pixmap = Pixmap::new(img.width(), img.height()).unwrap();
+    for (px, c) in pixmap.pixels_mut().iter_mut().zip(img.pixels()) {
+        *px = tiny_skia::ColorU8::from_rgba(c[0], c[1], c[2], c[3]).premultiply();
+    }
+    pixmap
+}
+
+#[test]
+fn a_figure_and_a_still_go_through_the_one_png_encoder() {
+    use toonbend::encode::{PngCompression, encode_png};
+    let dir = scratch("one_encoder");
+    for (command, flag, value) in [("compare", "--count", "2"), ("still", "--frame", "3")] {
+        let path = dir.join(format!("{command}.png"));
+        let out = path.display().to_string();
+        let args = [
+            command,
+            "builtin:walker",
+            flag,
+            value,
+            "--size",
+            "40x50",
+            "-o",
+            &out,
+        ];
+        let o = toonbend(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let bytes = std::fs::read(&path).unwrap();
+        // Opaque, so RGB: colour type 2 in the header.
+        assert_eq!(bytes[25], 2, "{command} writes RGB");
+        let again = encode_png(&decoded(&bytes), PngCompression::default()).unwrap();
+        assert!(again == bytes, "{command}: the pixels encode to the file's bytes");
+    }
+}
