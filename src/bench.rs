@@ -212,9 +212,9 @@ fn repeat_median(budget: Duration, mut pass: impl FnMut()) -> Duration {
 /// `frames` frames: for measuring how the cost grows with limbs and with frames.
 ///
 /// # Errors
-/// A [`crate::RigError`] when the rig is past the default limits (over 499 limbs, or more
+/// A [`crate::error::RigError`] when the rig is past the default limits (over 499 limbs, or more
 /// bone-frames than allowed).
-pub fn limb_rig(limbs: usize, frames: u32) -> Result<Rig, crate::RigError> {
+pub fn limb_rig(limbs: usize, frames: u32) -> Result<Rig, crate::error::RigError> {
     use serde_json::json;
     let frames = frames.max(2);
     let (upper, lower) = (30.0, 28.0);

@@ -7,9 +7,9 @@ use std::io::Write;
 use tiny_skia::Pixmap;
 
 use super::delays::FrameDelays;
+use super::error::{EncodeError, check_frame};
 use super::sink::{FrameEncoder, FrameSink};
 use super::still_png::straight_rgba;
-use super::{EncodeError, check_frame};
 
 /// Writes a looping, lossless APNG frame by frame (8-bit RGBA, straight alpha).
 ///

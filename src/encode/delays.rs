@@ -1,7 +1,7 @@
 //! Frame delays in whole ticks that add up to the clip's true length: what GIF (centiseconds)
 //! and APNG (milliseconds, at a frame rate that is not whole) time their frames with.
 
-use super::EncodeError;
+use super::error::EncodeError;
 
 /// Per-frame delays in whole ticks (`ticks_per_second`) whose running total stays within half
 /// a tick of the true time, so a clip lasts as long as it should: at 24 fps in centiseconds the

@@ -8,9 +8,9 @@ use std::sync::{Arc, OnceLock};
 use tiny_skia::Pixmap;
 
 use super::delays::FrameDelays;
+use super::error::{EncodeError, check_frame};
 use super::palette::{Palette, PaletteBuilder, PaletteMapper};
 use super::sink::{FrameEncoder, FrameSink};
-use super::{EncodeError, check_frame};
 
 /// GIF delays are whole centiseconds, and viewers show a delay under 2 cs as 10 cs: so a GIF
 /// cannot play faster than this.

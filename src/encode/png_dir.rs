@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use tiny_skia::Pixmap;
 
-use super::EncodeError;
+use super::error::EncodeError;
 use super::sink::{FrameEncoder, FrameSink};
 use super::still_png::{PngCompression, PngEncoder};
 
@@ -181,7 +181,7 @@ mod tests {
         for (thread, t) in [(0, 9), (1, 2), (0, 0)] {
             p.fill(tiny_skia::Color::from_rgba8(t as u8 * 20, 1, 2, 255));
             encoders[thread].encode(t, &p).unwrap();
-            let want = super::super::encode_png(&p, PngCompression::Default).unwrap();
+            let want = super::super::still_png::encode_png(&p, PngCompression::Default).unwrap();
             let last = written.lock().unwrap().last().cloned().unwrap();
             assert_eq!(last, (sink.path(t), want));
         }

@@ -8,7 +8,7 @@
 
 use tiny_skia::Pixmap;
 
-use super::EncodeError;
+use super::error::EncodeError;
 
 /// The part of a sink that each drawing thread keeps: it takes frame `frame`'s pixels and
 /// returns what the sink needs of them.

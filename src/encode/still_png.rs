@@ -4,7 +4,7 @@
 
 use tiny_skia::Pixmap;
 
-use super::EncodeError;
+use super::error::EncodeError;
 
 /// How hard the PNG encoder works, named as on the command line: `fast`, `default`, `best`
 /// ([`FromStr`](std::str::FromStr) and [`Display`](std::fmt::Display) use these words).

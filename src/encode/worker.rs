@@ -3,7 +3,7 @@
 
 use tiny_skia::Pixmap;
 
-use super::EncodeError;
+use super::error::EncodeError;
 use super::still_png::{PngCompression, PngEncoder};
 use crate::render::{ClipRenderer, FrameWorker, RenderError};
 

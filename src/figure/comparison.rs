@@ -11,7 +11,8 @@ use super::{FigureError, SheetLayout, SheetStyle, SideBySide, SweepLayout};
 use super::{compose_sheet, compose_sweep};
 use crate::encode::{GifOptions, GifWriter};
 use crate::render::{ClipRenderer, RenderError, RenderSettings};
-use crate::{ClipId, Rig, SolveOptions};
+use crate::rig2d::{ClipId, Rig};
+use crate::solve::SolveOptions;
 
 /// `count` frames evenly spaced over one cycle of `frames` (all of them when `count` is larger).
 #[must_use]
