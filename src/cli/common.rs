@@ -1,12 +1,11 @@
 //! What the subcommands share: reading a rig with the file named in errors, choosing a clip,
 //! the bend flags, and the exit code of an error.
 
-use anyhow::Context;
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
 use toonbend::words::Named;
-use toonbend::{BendTuning, ClipId, Curve, Limits, MotionSpace, Rig, RigError, Smoothing, SolveOptions};
+use toonbend::{BendTuning, ClipId, Curve, MotionSpace, Rig, RigError, Smoothing, SolveOptions};
+
+use super::input;
 
 /// The built-in example character, embedded so that it works from any directory.
 pub const BUILTIN_WALKER: &str = include_str!("../../examples/walk_cycle/walker.json");
@@ -47,72 +46,19 @@ pub fn bad_input(message: impl Into<String>) -> anyhow::Error {
     anyhow::Error::new(BadInput(message.into()))
 }
 
-/// The limits every subcommand reads its rig with: the defaults changed by the global flags.
-static LIMITS: OnceLock<Limits> = OnceLock::new();
-
-/// Sets the limits [`load_rig`] uses (once, from the global flags, before any rig is read).
-pub fn set_limits(limits: Limits) {
-    let _ = LIMITS.set(limits);
-}
-
-fn limits() -> Limits {
-    LIMITS.get().copied().unwrap_or_default()
-}
-
 /// Reads and validates a rig; errors name the file, and each line of a list of problems
 /// starts with it.
 pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
     let shown = path.display().to_string();
-    let limits = limits();
     let bytes = if shown == BUILTIN_WALKER_NAME {
         BUILTIN_WALKER.as_bytes().to_vec()
     } else {
-        read_rig_file(path, &shown, &limits)?
+        input::read_file(path, "a toonbend/1 JSON file")?
     };
-    Rig::from_slice(&bytes, &limits).map_err(|e| {
+    Rig::from_slice(&bytes, &input::limits()).map_err(|e| {
         let lines: Vec<String> = e.to_string().lines().map(|l| format!("{shown}: {l}")).collect();
         bad_input(lines.join("\n"))
     })
-}
-
-/// The bytes of a regular file of at most `max_file_bytes`, read without trusting its size.
-fn read_rig_file(path: &Path, shown: &str, limits: &Limits) -> anyhow::Result<Vec<u8>> {
-    let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => bad_input(format!("{shown}: no such file")),
-        _ => anyhow::Error::new(e).context(format!("{shown}: cannot read")),
-    })?;
-    if meta.is_dir() {
-        return Err(bad_input(format!(
-            "{shown}: is a directory, expected a toonbend/1 JSON file"
-        )));
-    }
-    if !meta.is_file() {
-        // A pipe or a device may never end (or never start): only files are read.
-        return Err(bad_input(format!(
-            "{shown}: not a regular file (a device, pipe or socket), expected a toonbend/1 JSON file"
-        )));
-    }
-    let too_big = |found: u64| {
-        bad_input(format!(
-            "{shown}: the file is {found} bytes or more, above the limit max_file_bytes = {} ({} MiB); \
-             raise it with --max-file-mb",
-            limits.max_file_bytes,
-            limits.max_file_bytes >> 20
-        ))
-    };
-    if meta.len() > limits.max_file_bytes {
-        return Err(too_big(meta.len()));
-    }
-    let file = std::fs::File::open(path).with_context(|| format!("{shown}: cannot read"))?;
-    // The file may grow between the size check and the read: read one byte past the limit.
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
-    file.take(limits.max_file_bytes.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .with_context(|| format!("{shown}: cannot read"))?;
-    if bytes.len() as u64 > limits.max_file_bytes {
-        return Err(too_big(bytes.len() as u64));
-    }
-    Ok(bytes)
 }
 
 /// The clip named, or the rig's first.
@@ -245,8 +191,7 @@ impl CurveFlag {
             CurveFlag::Named(c) => Ok(*c),
             CurveFlag::Table(path) => {
                 let shown = path.display();
-                let text = std::fs::read_to_string(path)
-                    .map_err(|e| bad_input(format!("{shown}: cannot read: {e}")))?;
+                let text = input::read_text(path, "a curve table (numbers from 0 to 1)")?;
                 let mut samples = Vec::new();
                 for (i, word) in text
                     .split(|c: char| c == ',' || c.is_whitespace())

@@ -2,16 +2,15 @@
 //! them.
 
 use anyhow::Context;
-use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use toonbend::export::{GeometryFile, frame_geometry, frame_svg};
 
 use super::common::{bad_input, choose_clip, load_rig};
+use super::look::{LookArgs, frames_asked, progress_bar};
 use super::output::{FrameRange, atomic_write, check_out_dir, check_output, create_out_dir};
-use super::render::{LookArgs, frame_file, frame_range, renderer};
+use toonbend::encode::frame_file_name as frame_file;
 
 /// The name of the one file `--single-file` writes.
 const SINGLE_FILE: &str = "frames.json";
@@ -57,8 +56,7 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
     // Every check comes before the first byte is written.
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
-    let frames = rig.clip(clip).frames() as usize;
-    let range = frame_range(&rig, clip, a.frames)?;
+    let (frames, range) = frames_asked(&rig, clip, 1, a.frames, "--frames")?;
     if a.single_file && a.format != ExportFormat::Json {
         return Err(bad_input(
             "--single-file: only with --format json (SVG is one document per frame)",
@@ -70,16 +68,15 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
              them; use --format svg to export the overlays",
         ));
     }
-    a.look.options()?;
-    a.look.settings()?;
+    let look = a.look.check()?;
     check_out_dir(&a.out, a.force)?;
     if a.single_file && a.out.is_dir() {
         check_output(&a.out.join(SINGLE_FILE), a.force)?;
     }
-    let renderer = renderer(&rig, &a.rig, a.clip.as_deref(), &a.look)?;
+    let renderer = look.renderer(&rig, &a.rig, clip)?;
     create_out_dir(&a.out)?;
 
-    let bar = progress(a.quiet, (range.last - range.first + 1) as u64);
+    let bar = progress_bar(a.quiet, (range.last - range.first + 1) as u64);
     let ext = match a.format {
         ExportFormat::Svg => "svg",
         ExportFormat::Json => "json",
@@ -116,16 +113,4 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
     }
     bar.finish_and_clear();
     Ok(())
-}
-
-fn progress(quiet: bool, count: u64) -> ProgressBar {
-    if quiet || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(count);
-    bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} frames, {elapsed} (eta {eta})")
-            .expect("a valid template"),
-    );
-    bar
 }

@@ -2,12 +2,14 @@
 
 use anyhow::Context;
 use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
+use toonbend::Rig;
 use toonbend::bvh::{Bvh, ImportOptions, Plane, import};
-use toonbend::{Limits, Rig};
 
 use super::common::{bad_input, words};
+use super::input::{limits, read_text};
+use super::output::{check_output, write_file};
 
 /// `toonbend import-bvh FILE.bvh -o RIG.json`.
 #[derive(Debug, clap::Args)]
@@ -41,13 +43,9 @@ pub struct ImportBvhArgs {
 
 pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
     let shown = a.bvh.display().to_string();
-    if a.output.exists() && !a.force {
-        return Err(bad_input(format!(
-            "{}: exists; pass --force to overwrite it",
-            a.output.display()
-        )));
-    }
-    let text = read_text(&a.bvh)?;
+    // Every check comes before the first byte is written.
+    check_output(&a.output, a.force)?;
+    let text = read_text(&a.bvh, "a BVH motion capture")?;
     let bvh = Bvh::parse(&text).map_err(|e| bad_input(format!("{shown}: {e}")))?;
     let options = ImportOptions {
         plane: a.plane,
@@ -60,9 +58,9 @@ pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
     let imported = import(&bvh, &options).map_err(|e| bad_input(format!("{shown}: {e}")))?;
     let json = imported.to_json();
     // The rig written must load: checked before anything is written.
-    Rig::from_json_with_limits(&json, &Limits::default())
+    Rig::from_json_with_limits(&json, &limits())
         .context("the imported rig does not validate (a fault of the importer)")?;
-    write_new(&a.output, json.as_bytes(), a.force)?;
+    write_file(&a.output, json.as_bytes(), a.force)?;
 
     let r = &imported.report;
     if let Some(ratio) = r.first_frame_jump {
@@ -78,7 +76,9 @@ pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
         .iter()
         .map(|(side, limb, bone)| format!("{} {} = {bone}", side.letter(), limb.as_str()))
         .collect();
-    println!(
+    let mut out = std::io::stdout().lock();
+    writeln!(
+        out,
         "{}: {} bones, {} frames at {} fps, +x = capture ({:.3}, {:.3}, {:.3}), figure {:.2} units tall",
         a.output.display(),
         imported.file.bones.len(),
@@ -88,75 +88,22 @@ pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
         r.right.y,
         r.right.z,
         r.height
-    );
+    )?;
     if let Some(tilt) = r.floor_tilt {
-        println!(
+        writeln!(
+            out,
             "the floor under the planted feet sloped {:.2} degrees: turned level (--keep-tilt keeps it)",
             tilt.to_degrees()
-        );
+        )?;
     }
     if limbs.is_empty() {
-        println!("no limbs recognized by name: nothing bends (see docs/embedding.md for the names read)");
+        writeln!(
+            out,
+            "no limbs recognized by name: nothing bends (see docs/embedding.md for the names read)"
+        )?;
     } else {
-        println!("limbs: {}", limbs.join(", "));
+        writeln!(out, "limbs: {}", limbs.join(", "))?;
     }
-    Ok(())
-}
-
-fn read_text(path: &Path) -> anyhow::Result<String> {
-    let shown = path.display().to_string();
-    let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => bad_input(format!("{shown}: no such file")),
-        _ => anyhow::Error::new(e).context(format!("{shown}: cannot read")),
-    })?;
-    if meta.is_dir() {
-        return Err(bad_input(format!("{shown}: is a directory, expected a BVH file")));
-    }
-    let max = Limits::default().max_file_bytes;
-    if meta.len() > max {
-        return Err(bad_input(format!(
-            "{shown}: the file is {} bytes, above the limit of {max} bytes",
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(path).with_context(|| format!("{shown}: cannot read"))?;
-    String::from_utf8(bytes).map_err(|e| {
-        let at = e.utf8_error().valid_up_to();
-        let line = e.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count() + 1;
-        bad_input(format!("{shown}: line {line}: not UTF-8 text"))
-    })
-}
-
-/// Writes through a temporary file beside the target, then renames it into place, so that a
-/// failure never leaves half a file.
-fn write_new(path: &Path, bytes: &[u8], force: bool) -> anyhow::Result<()> {
-    let shown = path.display().to_string();
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create_new(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        if !force && path.exists() {
-            return Err(std::io::Error::new(std::io::ErrorKind::AlreadyExists, "exists"));
-        }
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        if e.kind() == std::io::ErrorKind::AlreadyExists && path.exists() {
-            return Err(bad_input(format!(
-                "{shown}: exists; pass --force to overwrite it"
-            )));
-        }
-        return Err(anyhow::Error::new(e).context(format!("{shown}: cannot write")));
-    }
+    out.flush()?;
     Ok(())
 }

@@ -8,7 +8,9 @@ mod export;
 mod figures;
 mod frames;
 mod import_bvh;
+mod input;
 mod inspect;
+mod look;
 
 mod output;
 mod render;
@@ -72,7 +74,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     if let Some(mb) = cli.max_file_mb {
         limits.max_file_bytes = mb << 20;
     }
-    common::set_limits(limits);
+    input::set_limits(limits);
     match cli.command {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),

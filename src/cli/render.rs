@@ -2,20 +2,20 @@
 //! same frames as one animated PNG or GIF.
 
 use anyhow::Context;
-use indicatif::{ProgressBar, ProgressStyle};
-use std::io::IsTerminal;
+use indicatif::ProgressBar;
 use std::path::{Path, PathBuf};
 
+use toonbend::Rig;
 use toonbend::encode::{
     ApngWriter, GIF_MAX_FPS, GifOptions, GifWriter, PngCompression, PngDirectory, encode_png,
 };
-use toonbend::render::{ClipRenderer, FrameWorker, Framing, MAX_LOOPED_FRAME, RenderSettings};
-use toonbend::{ClipId, Rig, SolveOptions};
+use toonbend::render::{ClipRenderer, FrameWorker};
 
-use super::common::{BendFlags, bad_input, choose_clip, load_rig};
+use super::common::{bad_input, choose_clip, load_rig};
 use super::frames::{encode_frames, pool, thread_count, write_png_files};
+use super::look::{LookArgs, frames_asked, progress_bar};
 use super::output::{
-    FrameRange, PendingFile, Size, atomic_write, check_extension, check_out_dir, check_output, create_out_dir,
+    FrameRange, PendingFile, atomic_write, check_extension, check_out_dir, check_output, create_out_dir,
 };
 
 /// `toonbend render RIG --out DIR` (and/or `--apng FILE`, `--gif FILE`).
@@ -109,102 +109,6 @@ pub struct StillArgs {
     force: bool,
 }
 
-/// What the commands that draw share: the bends and the canvas.
-#[derive(Debug, clap::Args)]
-pub(super) struct LookArgs {
-    /// Draw every bone straight (every bend 0).
-    #[arg(long)]
-    straight: bool,
-    /// Canvas size in pixels.
-    #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = super::output::parse_size)]
-    size: Size,
-    /// Camera: `auto` (follow a travelling root, else fit), `fit`, or `follow`.
-    #[arg(long, value_name = "MODE", default_value = "auto", value_parser = super::common::words::<Framing>())]
-    framing: Framing,
-    #[command(flatten)]
-    bend: BendFlags,
-    #[command(flatten)]
-    overlay: super::beyond::OverlayArgs,
-}
-
-impl LookArgs {
-    /// The overlay flags.
-    pub(super) fn overlays(&self) -> &super::beyond::OverlayArgs {
-        &self.overlay
-    }
-
-    pub(super) fn options(&self) -> anyhow::Result<SolveOptions> {
-        let mut options = self.bend.options()?;
-        options.straight = self.straight;
-        Ok(options)
-    }
-
-    pub(super) fn settings(&self) -> anyhow::Result<RenderSettings> {
-        let mut settings = RenderSettings {
-            width: self.size.width,
-            height: self.size.height,
-            framing: self.framing,
-            ..RenderSettings::default()
-        };
-        settings.check().map_err(|e| bad_input(format!("--size: {e}")))?;
-        self.overlay.apply(&mut settings);
-        Ok(settings)
-    }
-}
-
-/// The file name of a frame with extension `ext`, as a render's PNG files are named.
-pub(super) use toonbend::encode::frame_file_name as frame_file;
-
-/// The frames `--frames` asks for (all by default), checked against the clip.
-pub(super) fn frame_range(rig: &Rig, clip: ClipId, asked: Option<FrameRange>) -> anyhow::Result<FrameRange> {
-    let frames = rig.clip(clip).frames() as usize;
-    let range = asked.unwrap_or(FrameRange {
-        first: 0,
-        last: frames - 1,
-    });
-    if range.last >= frames {
-        return Err(bad_input(format!(
-            "--frames {}..{}: the clip \"{}\" has frames 0 to {}",
-            range.first,
-            range.last,
-            rig.clip(clip).name(),
-            frames - 1
-        )));
-    }
-    Ok(range)
-}
-
-pub(super) fn renderer<'r>(
-    rig: &'r Rig,
-    rig_path: &Path,
-    clip: Option<&str>,
-    look: &LookArgs,
-) -> anyhow::Result<ClipRenderer<'r>> {
-    let clip = choose_clip(rig, clip, rig_path)?;
-    let options = look.options()?;
-    let settings = look.settings()?;
-    ClipRenderer::new(rig, clip, &options, &settings)
-        .map_err(|e| bad_input(format!("{}: {e}", rig_path.display())))
-}
-
-/// The frames a render draws: the clip's, or `cycles` times as many for a looping clip.
-pub(super) fn frames_to_draw(rig: &Rig, clip: ClipId, cycles: u32) -> anyhow::Result<usize> {
-    let c = rig.clip(clip);
-    if cycles > 1 && !c.looping() {
-        return Err(bad_input(format!(
-            "--cycles {cycles}: the clip \"{}\" does not loop, so it has one cycle",
-            c.name()
-        )));
-    }
-    let frames = c.frames() as usize * cycles as usize;
-    if frames > MAX_LOOPED_FRAME {
-        return Err(bad_input(format!(
-            "--cycles {cycles}: {frames} frames, above the most a render draws ({MAX_LOOPED_FRAME})"
-        )));
-    }
-    Ok(frames)
-}
-
 /// The animation files asked for, checked before anything is drawn.
 fn check_animations(a: &RenderArgs, rig: &Rig) -> anyhow::Result<()> {
     if let Some(path) = &a.apng {
@@ -243,49 +147,20 @@ pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
     // Every check comes before the first byte is written.
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
-    let frames = frames_to_draw(&rig, clip, a.cycles)?;
-    let range = a.frames.unwrap_or(FrameRange {
-        first: 0,
-        last: frames - 1,
-    });
-    if range.last >= frames {
-        let cycles = if a.cycles > 1 {
-            format!(" played {} times", a.cycles)
-        } else {
-            String::new()
-        };
-        return Err(bad_input(format!(
-            "--frames {}..{}: the clip \"{}\"{cycles} has frames 0 to {}",
-            range.first,
-            range.last,
-            rig.clip(clip).name(),
-            frames - 1
-        )));
-    }
-    a.look.options()?;
-    a.look.settings()?;
+    let (frames, range) = frames_asked(&rig, clip, a.cycles, a.frames, "--frames")?;
+    let look = a.look.check()?;
     if let Some(out) = &a.out {
         check_out_dir(out, a.force)?;
     }
     check_animations(a, &rig)?;
-    let renderer = renderer(&rig, &a.rig, a.clip.as_deref(), &a.look)?;
+    let renderer = look.renderer(&rig, &a.rig, clip)?;
     let threads = thread_count(a.threads);
     let pool = pool(threads)?;
     if let Some(out) = &a.out {
         create_out_dir(out)?;
     }
 
-    let count = (range.last - range.first + 1) as u64;
-    let bar = if a.quiet || !std::io::stderr().is_terminal() {
-        ProgressBar::hidden()
-    } else {
-        let bar = ProgressBar::new(count);
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} frames, {elapsed} (eta {eta})")
-                .expect("a valid template"),
-        );
-        bar
-    };
+    let bar = progress_bar(a.quiet, (range.last - range.first + 1) as u64);
     let job = Job {
         renderer: &renderer,
         out: a.out.as_deref(),
@@ -402,19 +277,14 @@ impl Job<'_> {
 pub fn still(a: &StillArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
-    let frames = rig.clip(clip).frames() as usize;
-    if a.frame >= frames {
-        return Err(bad_input(format!(
-            "--frame {}: the clip \"{}\" has frames 0 to {}",
-            a.frame,
-            rig.clip(clip).name(),
-            frames - 1
-        )));
-    }
-    a.look.options()?;
-    a.look.settings()?;
+    let one = FrameRange {
+        first: a.frame,
+        last: a.frame,
+    };
+    frames_asked(&rig, clip, 1, Some(one), "--frame")?;
+    let look = a.look.check()?;
     check_output(&a.out, a.force)?;
-    let renderer = renderer(&rig, &a.rig, a.clip.as_deref(), &a.look)?;
+    let renderer = look.renderer(&rig, &a.rig, clip)?;
     let pixmap = renderer.frame_pixmap(a.frame).context("rendering")?;
     let png = encode_png(&pixmap, a.png.compression()).context("encoding")?;
     atomic_write(&a.out, &png)

@@ -98,3 +98,40 @@ fn bad_input_exits_2_naming_the_file_and_line() {
     assert!(!out.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn import_honours_max_file_mb_and_reads_only_regular_files() {
+    let dir = scratch("import-limits");
+    // A capture padded past 1 MiB with blank lines, which BVH allows at the end.
+    let mut text = std::fs::read_to_string(bvh("mixamo_zxy_crlf.bvh")).unwrap();
+    text.push_str(&"\n".repeat(1 << 20));
+    let big = dir.join("big.bvh");
+    std::fs::write(&big, &text).unwrap();
+    let out = dir.join("rig.json");
+    let (b, o) = (big.to_str().unwrap(), out.to_str().unwrap());
+
+    let refused = toonbend(&["--max-file-mb", "1", "import-bvh", b, "-o", o]);
+    assert_eq!(refused.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(err.contains("big.bvh") && err.contains("--max-file-mb"), "{err}");
+    assert!(!out.exists(), "nothing is written");
+
+    let raised = toonbend(&["--max-file-mb", "2", "import-bvh", b, "-o", o]);
+    assert!(
+        raised.status.success(),
+        "{}",
+        String::from_utf8_lossy(&raised.stderr)
+    );
+
+    // A pipe may never end: it is refused, not read.
+    let fifo = dir.join("capture.bvh");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        let r = toonbend(&["import-bvh", fifo.to_str().unwrap(), "-o", o, "--force"]);
+        assert_eq!(r.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(err.contains("not a regular file"), "{err}");
+    } else {
+        eprintln!("SKIPPED part of import_honours_max_file_mb: mkfifo is not available");
+    }
+}
