@@ -69,7 +69,7 @@ pub fn parse_path(data: &str, max_segments: usize) -> Result<BezPath, PathError>
             let rest = segments.take_while(Result::is_ok).count();
             return Err(PathError::TooManySegments { found: count + rest });
         }
-        let limit = f64::from(crate::load::ranges::MAX_COORD);
+        let limit = f64::from(crate::rig2d::ranges::MAX_COORD);
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite() && x.abs() <= limit);
         let ok = match segment {
             S::MoveTo { x, y } => {

@@ -7,13 +7,12 @@
 //! that [`ClipBends::solve`](crate::ClipBends::solve) on any loaded rig stays within it.
 //!
 //! Numbers are bounded so that a loaded rig cannot overflow 32-bit floats anywhere down the
-//! line (see [`ranges`]).
+//! line (see [`ranges`](crate::rig2d::ranges)).
 
 mod clips;
 mod issues;
 mod json;
 mod limits;
-pub mod ranges;
 mod skeleton;
 mod stage;
 mod strokes;

@@ -6,6 +6,8 @@ use glam::Vec2;
 
 use crate::bend::Curve;
 
+pub mod ranges;
+
 /// Index of a bone in [`Rig::bones`]; parents always have smaller indices than their children.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct BoneId(pub(crate) u16);

@@ -3,7 +3,7 @@
 use glam::Vec2;
 
 use super::issues::Issues;
-use super::ranges::{MAX_BEND_DEG, MAX_BEND_SCALE, MAX_COORD, MAX_CURVE_Y, MAX_STRETCH};
+use crate::rig2d::ranges::{MAX_BEND_DEG, MAX_BEND_SCALE, MAX_COORD, MAX_CURVE_Y, MAX_STRETCH};
 use super::skeleton::BoneIndex;
 use crate::error::Problem;
 use crate::format::{BoneTimelinesFile, CurveFile, KeyFile, OverrideFile, RigFile};

@@ -59,24 +59,24 @@ impl Issues {
     }
 
     /// Checks a coordinate, an offset or an angle in degrees: finite, at most
-    /// [`MAX_COORD`](super::ranges::MAX_COORD) in magnitude.
+    /// [`MAX_COORD`](crate::rig2d::ranges::MAX_COORD) in magnitude.
     pub fn coordinate(&mut self, path: &str, what: &'static str, value: f32) {
         self.range(
             path,
             what,
             value,
-            value.abs() <= super::ranges::MAX_COORD,
+            value.abs() <= crate::rig2d::ranges::MAX_COORD,
             "from -1000000 to 1000000",
         );
     }
 
-    /// Checks a size: above 0 and at most [`MAX_COORD`](super::ranges::MAX_COORD).
+    /// Checks a size: above 0 and at most [`MAX_COORD`](crate::rig2d::ranges::MAX_COORD).
     pub fn size(&mut self, path: &str, what: &'static str, value: f32) {
         self.range(
             path,
             what,
             value,
-            value > 0.0 && value <= super::ranges::MAX_COORD,
+            value > 0.0 && value <= crate::rig2d::ranges::MAX_COORD,
             "greater than 0 and at most 1000000",
         );
     }

@@ -6,7 +6,7 @@ use glam::Vec2;
 
 use super::issues::Issues;
 use super::limits::{Limits, exceeded};
-use super::ranges::MAX_FPS;
+use crate::rig2d::ranges::MAX_FPS;
 use crate::error::{Problem, RigError, nearest};
 use crate::format::{MotionSpaceFile, RigFile, SmoothingFile};
 use crate::rig2d::{Bone, BoneBend, BoneId, GlobalBend, MotionSpace, Smoothing};

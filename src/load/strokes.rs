@@ -85,7 +85,7 @@ pub(super) fn convert_strokes(
             &format!("{at}.ink_width"),
             "ink_width",
             s.ink_width,
-            (0.0..=super::ranges::MAX_COORD).contains(&s.ink_width),
+            (0.0..=crate::rig2d::ranges::MAX_COORD).contains(&s.ink_width),
             "from 0 to 1000000",
         );
         let fill = colour(issues, format!("{at}.fill"), &s.fill);

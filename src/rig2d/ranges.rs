@@ -1,4 +1,5 @@
-//! The ranges a loaded rig's numbers lie in.
+//! The ranges every number of a [`Rig`](super::Rig) lies in: the loader refuses a file
+//! outside them, and what reads a rig (the solve, the geometry) may rely on them.
 //!
 //! They are wide enough for any drawing (a million rig units, a million degrees) and narrow
 //! enough that nothing computed from them overflows a 32-bit float: a chain of 64 bones, each
