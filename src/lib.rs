@@ -112,7 +112,6 @@ pub mod anim;
 pub mod bench;
 pub mod bend;
 pub mod bvh;
-pub mod error;
 #[cfg(feature = "render")]
 pub mod export;
 #[cfg(feature = "render")]
@@ -131,8 +130,7 @@ pub mod solve;
 
 pub use anim::{BonePose, Pose, sample, sample_into};
 pub use bend::{BendKind, BendParams, BendSolution, BoneArc, BoneMotion, Curve};
-pub use error::{Issue, LimitExceeded, Problem, RigError};
-pub use load::Limits;
+pub use load::{Issue, LimitExceeded, Limits, Problem, RigError};
 pub use realtime::{RealtimeBender, RealtimeOptions, RealtimeSmoothing};
 pub use rig2d::{BoneId, ClipId, MotionSpace, Rig, Smoothing};
 pub use solve::{BendStats, BoneDeform, BoneFrame, ClipBends, SolveOptions};

@@ -10,16 +10,19 @@
 //! line (see [`ranges`](crate::rig2d::ranges)).
 
 mod clips;
+mod error;
 mod issues;
 mod json;
 mod limits;
+mod nearest;
 mod skeleton;
 mod stage;
 mod strokes;
 
+pub use error::{Issue, LimitExceeded, MAX_LISTED_ISSUES, Problem, RigError};
 pub use limits::Limits;
+pub use nearest::nearest;
 
-use crate::error::{LimitExceeded, RigError};
 use crate::rig2d::Rig;
 
 impl Rig {

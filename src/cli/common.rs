@@ -119,7 +119,7 @@ pub fn choose_clip(rig: &Rig, name: Option<&str>, file: &Path) -> anyhow::Result
     match name {
         Some(n) => rig.clip_id(n).ok_or_else(|| {
             let known: Vec<&str> = rig.clips().iter().map(|c| c.name()).collect();
-            let hint = toonbend::error::nearest(n, known.iter().copied())
+            let hint = toonbend::load::nearest(n, known.iter().copied())
                 .map_or(String::new(), |k| format!(" (did you mean \"{k}\"?)"));
             bad_input(format!(
                 "--clip: unknown clip \"{n}\"{hint}; {} has {}",

@@ -2,11 +2,11 @@
 
 use glam::Vec2;
 
+use super::Problem;
 use super::issues::Issues;
-use crate::rig2d::ranges::{MAX_BEND_DEG, MAX_BEND_SCALE, MAX_COORD, MAX_CURVE_Y, MAX_STRETCH};
 use super::skeleton::BoneIndex;
-use crate::error::Problem;
 use crate::format::{BoneTimelinesFile, CurveFile, KeyFile, OverrideFile, RigFile};
+use crate::rig2d::ranges::{MAX_BEND_DEG, MAX_BEND_SCALE, MAX_COORD, MAX_CURVE_Y, MAX_STRETCH};
 use crate::rig2d::{BendOverride, BoneTimelines, Clip, Interpolation, Key};
 
 pub(super) fn convert_clips(file: &RigFile, index: &BoneIndex<'_>, issues: &mut Issues) -> Vec<Clip> {

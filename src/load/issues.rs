@@ -1,6 +1,6 @@
 //! Collecting semantic problems while a file is converted, so that one run reports many.
 
-use crate::error::{Issue, MAX_LISTED_ISSUES, Problem, RigError};
+use super::{Issue, MAX_LISTED_ISSUES, Problem, RigError};
 
 /// The problems found so far: the first [`MAX_LISTED_ISSUES`] in full, then only a count
 /// (so that a file with a million bad keys costs neither a million messages nor a million

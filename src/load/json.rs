@@ -3,7 +3,7 @@
 
 use serde::Deserialize;
 
-use crate::error::{Issue, Problem, RigError, nearest};
+use super::{Issue, Problem, RigError, nearest};
 use crate::format::{self, RigFile};
 
 /// Just the format tag; everything else is skipped without being stored.

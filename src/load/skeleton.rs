@@ -6,9 +6,9 @@ use glam::Vec2;
 
 use super::issues::Issues;
 use super::limits::{Limits, exceeded};
-use crate::rig2d::ranges::MAX_FPS;
-use crate::error::{Problem, RigError, nearest};
+use super::{Problem, RigError, nearest};
 use crate::format::{MotionSpaceFile, RigFile, SmoothingFile};
+use crate::rig2d::ranges::MAX_FPS;
 use crate::rig2d::{Bone, BoneBend, BoneId, GlobalBend, MotionSpace, Smoothing};
 
 /// Bone names to ids, for lookups in linear time over a file.

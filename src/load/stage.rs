@@ -1,8 +1,8 @@
 //! The file's `stage`: where the renderer puts the ground, and which bones cast shadows.
 
+use super::Problem;
 use super::issues::Issues;
 use super::skeleton::BoneIndex;
-use crate::error::Problem;
 use crate::format::RigFile;
 use crate::rig2d::{BoneId, Stage};
 

@@ -2,10 +2,10 @@
 
 use std::collections::HashMap;
 
+use super::Problem;
 use super::issues::Issues;
 use super::limits::Limits;
 use super::skeleton::BoneIndex;
-use crate::error::Problem;
 use crate::format::{RigFile, StrokeKindFile};
 use crate::rig2d::{Bone, Rgba, Stroke, StrokeKind};
 

@@ -2,7 +2,6 @@
 //! bad-input corpus in `tests/bad_inputs/`).
 
 use super::*;
-use crate::error::{MAX_LISTED_ISSUES, Problem};
 
 fn rig_with(bones: &str, clips: &str, extra: &str) -> String {
     format!(r#"{{"format": "toonbend/1", "fps": 24, "bones": [{bones}], "clips": {{{clips}}}{extra}}}"#)
