@@ -103,7 +103,6 @@
 //!   plane: motion across it is lost (foreshortened bones are stretched instead).
 //! - Only pairs hyperextend: a bone and its parent, never three bones as one.
 //! - The paper's smoothing looks one frame ahead: in real time it costs a tick of latency.
-//! - Without the `render` feature, stroke path data is kept as text and not parsed.
 
 #![forbid(unsafe_code)]
 

@@ -15,6 +15,7 @@ mod issues;
 mod json;
 mod limits;
 mod nearest;
+mod path;
 mod skeleton;
 mod stage;
 mod strokes;
@@ -22,6 +23,7 @@ mod strokes;
 pub use error::{Issue, LimitExceeded, MAX_LISTED_ISSUES, Problem, RigError};
 pub use limits::Limits;
 pub use nearest::nearest;
+pub use path::PathError;
 
 use crate::rig2d::Rig;
 

@@ -6,6 +6,7 @@ use glam::Vec2;
 
 use crate::bend::Curve;
 
+pub mod path;
 pub mod ranges;
 
 /// Index of a bone in [`Rig::bones`]; parents always have smaller indices than their children.
@@ -231,6 +232,8 @@ pub struct Stroke {
     pub(crate) ink: Option<Rgba>,
     pub(crate) ink_width: f32,
     pub(crate) order: i32,
+    /// The path data, read.
+    pub(crate) parsed: path::StrokePath,
 }
 
 impl Stroke {
@@ -253,6 +256,11 @@ impl Stroke {
     #[must_use]
     pub fn path_data(&self) -> &str {
         &self.path
+    }
+    /// The path data, read into absolute segments.
+    #[must_use]
+    pub fn path(&self) -> &path::StrokePath {
+        &self.parsed
     }
     /// Limb width at the start and the end of the centreline.
     #[must_use]

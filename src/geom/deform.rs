@@ -4,24 +4,14 @@
 use glam::Vec2;
 use kurbo::{BezPath, Shape};
 
+use super::bez::bez_path;
 use super::flatten::{ChainMap, FlatSink, flatten_mapped};
 use super::polyline::{Bounds, Polylines};
 use super::tube::{TubeScratch, tube_outline};
-use super::{PathError, parse_path};
 use crate::rig2d::{BoneId, Rgba, Rig, StrokeKind};
 use crate::solve::BoneDeform;
 
-/// A stroke's path data could not be read.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("stroke \"{stroke}\": {error}")]
-pub struct StrokePathError {
-    /// The stroke's name.
-    pub stroke: String,
-    /// What was wrong with its path data.
-    pub error: PathError,
-}
-
-/// A rig's art ready to deform: every stroke's path parsed once, in drawing order.
+/// A rig's art ready to deform: every stroke's path converted once, in drawing order.
 #[derive(Clone, Debug)]
 pub struct PreparedRig {
     strokes: Vec<PreparedStroke>,
@@ -55,19 +45,13 @@ pub struct StrokeStyle {
 }
 
 impl PreparedRig {
-    /// Parses every stroke of `rig`.
-    ///
-    /// # Errors
-    /// A [`StrokePathError`] for path data that does not parse; a rig loaded by
-    /// [`Rig::from_json`] has had its paths checked already.
-    pub fn new(rig: &Rig) -> Result<PreparedRig, StrokePathError> {
+    /// Converts every stroke of `rig` (whose paths the loader has read and checked).
+    #[must_use]
+    pub fn new(rig: &Rig) -> PreparedRig {
         let mut strokes = Vec::with_capacity(rig.strokes().len());
         for index in rig.draw_order() {
             let s = &rig.strokes()[index];
-            let path = parse_path(s.path_data(), usize::MAX).map_err(|error| StrokePathError {
-                stroke: s.name().to_string(),
-                error,
-            })?;
+            let path = bez_path(s.path());
             let mut starts = Vec::with_capacity(s.bones().len());
             let mut at = 0.0;
             for &b in s.bones() {
@@ -104,10 +88,10 @@ impl PreparedRig {
                 joins_previous,
             });
         }
-        Ok(PreparedRig {
+        PreparedRig {
             strokes,
             bones: rig.bones().len(),
-        })
+        }
     }
 
     /// Deforms one frame; see [`PreparedRig::deform_into`].

@@ -75,7 +75,7 @@ fn a_straight_segment_on_a_bent_bone_is_an_arc_within_the_tolerance() {
         false,
         r#"{ "name": "s", "bones": ["thigh"], "kind": "line", "path": "M0,0 L50,0" }"#,
     );
-    let prepared = PreparedRig::new(&rig).unwrap();
+    let prepared = PreparedRig::new(&rig);
     for bend in [1.2f32, 0.3, -0.7] {
         let d = deformers(&rig, [bend, 0.0], false);
         let frame = prepared.deform(&d, TOL);
@@ -102,9 +102,7 @@ fn a_straight_bone_gives_a_straight_line() {
         false,
         r#"{ "name": "s", "bones": ["thigh"], "kind": "line", "path": "M0,0 L50,0" }"#,
     );
-    let frame = PreparedRig::new(&rig)
-        .unwrap()
-        .deform(&deformers(&rig, [0.0, 0.0], false), TOL);
+    let frame = PreparedRig::new(&rig).deform(&deformers(&rig, [0.0, 0.0], false), TOL);
     assert_eq!(only_run(&frame.strokes()[0].centreline).len(), 2);
 }
 
@@ -116,7 +114,7 @@ fn a_curve_on_a_chain_across_a_bent_joint_is_within_the_tolerance_and_continuous
         r#"{ "name": "s", "bones": ["thigh", "shin"], "kind": "line", "path": "M0,0 C30,9 70,-9 100,0" }"#,
     );
     let d = deformers(&rig, [0.6, -0.5], false);
-    let frame = PreparedRig::new(&rig).unwrap().deform(&d, TOL);
+    let frame = PreparedRig::new(&rig).deform(&d, TOL);
     let line = only_run(&frame.strokes()[0].centreline);
     let bones = rig.strokes()[0].bones();
     let chain = ChainMap::new(&d, bones, &[0.0, 50.0]);
@@ -156,7 +154,7 @@ fn a_centreline_on_a_chain_passes_through_the_joint() {
         r#"{ "name": "s", "bones": ["thigh", "shin"], "kind": "line", "path": "M0,0 L100,0" }"#,
     );
     let d = deformers(&rig, [0.5, 0.4], false);
-    let frame = PreparedRig::new(&rig).unwrap().deform(&d, TOL);
+    let frame = PreparedRig::new(&rig).deform(&d, TOL);
     let line = only_run(&frame.strokes()[0].centreline);
     let knee = d[2].pose.start;
     let nearest = line
@@ -174,7 +172,7 @@ fn a_bent_limb_keeps_its_width() {
         r##"{ "name": "s", "bones": ["thigh"], "kind": "limb", "path": "M0,0 L50,0", "width": [10, 10],
              "fill": "#ffffff", "ink": "#000000", "ink_width": 2 }"##,
     );
-    let prepared = PreparedRig::new(&rig).unwrap();
+    let prepared = PreparedRig::new(&rig);
     for bend in [0.0f32, 0.9, -1.4] {
         let frame = prepared.deform(&deformers(&rig, [bend, 0.0], false), TOL);
         let s = &frame.strokes()[0];
@@ -204,7 +202,7 @@ fn a_taper_runs_by_arc_length_and_does_not_change_with_the_bend() {
         r##"{ "name": "s", "bones": ["thigh"], "kind": "limb", "path": "M0,0 L50,0", "width": [12, 4],
              "fill": "#ffffff" }"##,
     );
-    let prepared = PreparedRig::new(&rig).unwrap();
+    let prepared = PreparedRig::new(&rig);
     for bend in [0.0f32, 1.0] {
         let d = deformers(&rig, [bend, 0.0], false);
         let frame = prepared.deform(&d, TOL);
@@ -230,9 +228,7 @@ fn a_folded_joint_cuts_the_tube_and_every_piece_winds_alike() {
         r##"{ "name": "s", "bones": ["thigh", "shin"], "kind": "limb", "path": "M0,0 L100,0",
              "width": [10, 8], "fill": "#ffffff" }"##,
     );
-    let frame = PreparedRig::new(&rig)
-        .unwrap()
-        .deform(&deformers(&rig, [0.4, -0.3], false), TOL);
+    let frame = PreparedRig::new(&rig).deform(&deformers(&rig, [0.4, -0.3], false), TOL);
     let body = &frame.strokes()[0].body;
     assert!(body.run_count() >= 2);
     assert!(body.runs().all(|(r, c)| c && signed_area2(r) < 0.0));
@@ -248,7 +244,7 @@ fn a_hyperextended_pair_is_one_smooth_arc_across_the_joint() {
     );
     let d = deformers(&rig, [0.8, 0.8], true);
     assert_eq!(d[1].arc, d[2].arc, "the pair shares one arc");
-    let frame = PreparedRig::new(&rig).unwrap().deform(&d, TOL);
+    let frame = PreparedRig::new(&rig).deform(&d, TOL);
     let s = &frame.strokes()[0];
     let line = only_run(&s.centreline);
     let dirs: Vec<Vec2> = line.windows(2).map(|w| (w[1] - w[0]).normalize()).collect();
@@ -275,7 +271,7 @@ fn a_shape_on_a_rigid_bone_follows_its_pose() {
     let pose = anim::sample(&rig, None, 0.0);
     let mut d = Vec::new();
     deformers_into(&rig, &pose, |_| None, &mut d);
-    let frame = PreparedRig::new(&rig).unwrap().deform(&d, TOL);
+    let frame = PreparedRig::new(&rig).deform(&d, TOL);
     let (run, closed) = frame.strokes()[0].centreline.runs().next().unwrap();
     assert!(closed);
     let want = [Vec2::ZERO, Vec2::new(10.0, 0.0), Vec2::new(10.0, 10.0)].map(|p| pose.bones[0].to_world(p));

@@ -5,8 +5,10 @@ use std::collections::HashMap;
 use super::Problem;
 use super::issues::Issues;
 use super::limits::Limits;
+use super::path::PathError;
 use super::skeleton::BoneIndex;
 use crate::format::{RigFile, StrokeKindFile};
+use crate::rig2d::path::StrokePath;
 use crate::rig2d::{Bone, Rgba, Stroke, StrokeKind};
 
 fn colour(issues: &mut Issues, path: String, value: &Option<String>) -> Option<Rgba> {
@@ -90,7 +92,7 @@ pub(super) fn convert_strokes(
         );
         let fill = colour(issues, format!("{at}.fill"), &s.fill);
         let ink = colour(issues, format!("{at}.ink"), &s.ink);
-        check_path(issues, &format!("{at}.path"), &s.path, limits.max_path_segments);
+        let parsed = read_path(issues, &format!("{at}.path"), &s.path, limits.max_path_segments);
         out.push(Stroke {
             name: s.name.clone(),
             bones: ids,
@@ -101,21 +103,23 @@ pub(super) fn convert_strokes(
             ink,
             ink_width: s.ink_width,
             order: s.order,
+            parsed,
         });
     }
     issues.subject = None;
     out
 }
 
-/// Checks SVG path data: that it parses, its segment count, and that its numbers are in range.
-#[cfg(feature = "render")]
-fn check_path(issues: &mut Issues, at: &str, data: &str, max_segments: usize) {
-    match crate::geom::parse_path(data, max_segments) {
-        Ok(_) => {}
-        Err(crate::geom::PathError::Syntax { offset, message }) => {
+/// Reads SVG path data, pushing an issue (and giving an empty path) if it does not parse,
+/// has too many segments or reaches out of range.
+fn read_path(issues: &mut Issues, at: &str, data: &str, max_segments: usize) -> StrokePath {
+    match StrokePath::parse(data, max_segments) {
+        Ok(path) => path,
+        Err(PathError::Syntax { offset, message }) => {
             issues.push(at, Problem::BadPath { offset, message });
+            StrokePath::default()
         }
-        Err(crate::geom::PathError::TooManySegments { found }) => {
+        Err(PathError::TooManySegments { found }) => {
             issues.push(
                 at,
                 Problem::OutOfRange {
@@ -124,22 +128,7 @@ fn check_path(issues: &mut Issues, at: &str, data: &str, max_segments: usize) {
                     value: found as f64,
                 },
             );
+            StrokePath::default()
         }
-    }
-}
-
-/// Without the `render` feature path data is kept as text; only its length is bounded.
-#[cfg(not(feature = "render"))]
-fn check_path(issues: &mut Issues, at: &str, data: &str, max_segments: usize) {
-    // A segment takes at least two bytes ("L1"); 64 bytes a segment bounds the count loosely.
-    if data.len() > max_segments.saturating_mul(64) {
-        issues.push(
-            at,
-            Problem::OutOfRange {
-                what: "the path data's length in bytes",
-                expected: "at most 64 x max_path_segments; raise it with \"limits\": {\"max_path_segments\": N} in the file",
-                value: data.len() as f64,
-            },
-        );
     }
 }

@@ -7,7 +7,7 @@ use super::frame::FrameScratch;
 use super::overlay::Overlays;
 use super::stage::{Caster, StagePlan};
 use crate::anim::{self, Pose};
-use crate::geom::{Bounds, DeformedFrame, PreparedRig, StrokePathError};
+use crate::geom::{Bounds, DeformedFrame, PreparedRig};
 use crate::rig2d::{ClipId, Rgba, Rig, YAxis};
 use crate::solve::{BoneDeform, ClipBends, SolveOptions, deformers_into};
 
@@ -23,9 +23,6 @@ pub const MAX_LOOPED_FRAME: usize = 1 << 24;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum RenderError {
-    /// A stroke's path data does not parse.
-    #[error(transparent)]
-    Path(#[from] StrokePathError),
     /// The canvas size is zero or too large.
     #[error("canvas size {width}x{height} is not allowed: {why}")]
     BadSize {
@@ -228,7 +225,7 @@ impl<'r> ClipRenderer<'r> {
     /// Solves `clip` of `rig` with `options` and frames it for `settings`.
     ///
     /// # Errors
-    /// [`RenderError`] for settings out of range or path data that does not parse.
+    /// [`RenderError`] for settings out of range.
     pub fn new(
         rig: &'r Rig,
         clip: ClipId,
@@ -236,7 +233,7 @@ impl<'r> ClipRenderer<'r> {
         settings: &RenderSettings,
     ) -> Result<ClipRenderer<'r>, RenderError> {
         settings.check()?;
-        let prepared = PreparedRig::new(rig)?;
+        let prepared = PreparedRig::new(rig);
         let bends = ClipBends::solve(rig, clip, options);
         let own = if *options == SolveOptions::default() {
             None

@@ -28,7 +28,7 @@ const LIMBS: [(&str, &str, &str); 4] = [
 fn frame(rig: &Rig, bends: &ClipBends, t: usize) -> (anim::Pose, Vec<BoneDeform>, DeformedFrame) {
     let pose = anim::sample(rig, Some(bends.clip()), t as f32);
     let d = bends.deformers(rig, &pose, t);
-    let art = PreparedRig::new(rig).unwrap().deform(&d, TOLERANCE);
+    let art = PreparedRig::new(rig).deform(&d, TOLERANCE);
     (pose, d, art)
 }
 
@@ -206,7 +206,7 @@ fn opposite_bends_draw_an_s_and_like_bends_a_c() {
         let mut d = Vec::new();
         solve::deformers_into(&rig, &pose, cell, &mut d);
         solve::apply_sbends(&rig, &pose, cell, &mut d);
-        let art = PreparedRig::new(&rig).unwrap().deform(&d, TOLERANCE);
+        let art = PreparedRig::new(&rig).deform(&d, TOLERANCE);
         let line = centreline(&rig, &art, "leg");
         // The front is +x for a leg hanging down with front +1 (perp of -y is +x).
         let at = |y: f32| {

@@ -86,7 +86,7 @@ fn the_head_is_big_and_looks_the_way_the_figure_walks() {
     let travel = sample(&rig, clip, frames - 1.0).bones[0].start.x - sample(&rig, clip, 0.0).bones[0].start.x;
     assert!(travel.abs() > 1.0, "the capture travels");
     // The setup pose, straight.
-    let prepared = PreparedRig::new(&rig).unwrap();
+    let prepared = PreparedRig::new(&rig);
     let pose = sample(&rig, None, 0.0);
     let mut d = Vec::new();
     toonbend::solve::deformers_into(&rig, &pose, |_| None, &mut d);

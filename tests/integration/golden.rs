@@ -64,7 +64,7 @@ fn draw(rig: &Rig, bends: &[f32], hyperextended: bool) -> tiny_skia::Pixmap {
         },
         &mut d,
     );
-    let prepared = PreparedRig::new(rig).unwrap();
+    let prepared = PreparedRig::new(rig);
     // Frame on the straight art so that every case of one rig shares a view.
     let mut straight = Vec::new();
     deformers_into(rig, &pose, |_| None, &mut straight);

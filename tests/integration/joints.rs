@@ -94,7 +94,7 @@ fn render_folded(knee: f32, bends: [f32; 2], chain: bool) -> (Pixmap, Point, f32
         },
         &mut d,
     );
-    let prepared = PreparedRig::new(&rig).unwrap();
+    let prepared = PreparedRig::new(&rig);
     let probe = prepared.deform(&d, 0.01);
     let transform = fit_transform(probe.bounds().unwrap(), 192, 192, 0.05, rig.y_axis());
     let art = prepared.deform(&d, 0.1 / transform.sx);

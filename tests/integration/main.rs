@@ -40,6 +40,7 @@ mod hyper_blend;
 #[cfg(feature = "render")]
 mod joints;
 mod line_of_action;
+mod path_data;
 mod properties;
 mod realtime;
 mod regressions;
