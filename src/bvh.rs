@@ -1,5 +1,7 @@
 //! Biovision Hierarchy (BVH) motion capture: the parser, 3D forward kinematics, and the import
-//! that projects a capture onto a plane and writes a `toonbend/1` rig (see [`import`]).
+//! that projects a capture onto a plane, levels its floor and writes a `toonbend/1` rig (see
+//! [`import()`]) through what every importer shares ([`crate::import`]: limbs by name, the
+//! tube art, the file form).
 //!
 //! Lean: this module needs `glam` alone (and `serde` for the rig it writes).
 //!
@@ -15,14 +17,16 @@
 //! # Ok::<(), toonbend::bvh::BvhError>(())
 //! ```
 
-mod art;
 mod floor;
 mod import;
-mod names;
+mod looks;
 mod parse;
+mod project;
+mod segments;
 
-pub use import::{ImportError, ImportOptions, ImportReport, Imported, Plane, import};
-pub use names::{Limb, Side, limb_of};
+/// The limb names a BVH import reads and reports (see [`crate::import`]).
+pub use crate::import::{Limb, Side, limb_of};
+pub use import::{CLIP_NAME, ImportError, ImportOptions, ImportReport, Imported, Plane, import};
 
 use glam::{Quat, Vec3};
 use std::fmt;

@@ -118,6 +118,7 @@ pub mod figure;
 pub mod format;
 #[cfg(feature = "render")]
 pub mod geom;
+pub mod import;
 pub mod line_of_action;
 pub mod load;
 pub mod realtime;

@@ -58,7 +58,7 @@ impl Limb {
 /// The side and limb part of a joint's name, if it names one of each.
 ///
 /// ```
-/// use toonbend::bvh::{Limb, Side, limb_of};
+/// use toonbend::import::{Limb, Side, limb_of};
 /// assert_eq!(limb_of("LeftUpLeg"), Some((Side::Left, Limb::Thigh)));
 /// assert_eq!(limb_of("mixamorig:RightForeArm"), Some((Side::Right, Limb::Forearm)));
 /// assert_eq!(limb_of("L_Knee"), Some((Side::Left, Limb::Shin)));
@@ -89,8 +89,15 @@ pub fn limb_of(name: &str) -> Option<(Side, Limb)> {
     Some((side, limb))
 }
 
-/// The side a joint's name gives, if any (`LeftShoulder`, `LThumb`, `hand_r`).
-pub(crate) fn side_of_name(name: &str) -> Option<Side> {
+/// The side a name gives, if any (`LeftShoulder`, `LThumb`, `hand_r`).
+///
+/// ```
+/// use toonbend::import::{Side, side_of_name};
+/// assert_eq!(side_of_name("mixamorig:LeftHandThumb1"), Some(Side::Left));
+/// assert_eq!(side_of_name("Spine"), None);
+/// ```
+#[must_use]
+pub fn side_of_name(name: &str) -> Option<Side> {
     side_of(name.rsplit(':').next().unwrap_or(name)).map(|(side, _)| side)
 }
 

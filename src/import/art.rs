@@ -1,58 +1,26 @@
-//! Cartoon strokes for an imported capture, so that it renders at once as a figure: one
+//! Cartoon strokes for an imported skeleton, so that it renders at once as a figure: one
 //! tapered tube per leg (hip to ankle) and per arm (shoulder to wrist), so a bend flows
 //! through the knee and elbow; shoes from ankle to toe; mittens; a bean of a torso along the
 //! spine with shorts over its bottom; a neck; a big round head. Sized by the figure's height,
 //! the far side drawn under the body and a shade darker. Joints the body covers (hip joints,
 //! clavicles, fingers) draw nothing.
 
-use crate::bvh::Limb;
+use super::looks::{BoneLook, Layer, Role};
+use super::names::Limb;
+use super::skeleton::Skeleton;
 use crate::format::{StrokeFile, StrokeKindFile};
-
-/// What a bone draws.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Role {
-    /// The root handle: a disc at the hips when there is no spine to hang the body on.
-    Pelvis,
-    /// A thigh, shin, upper arm or forearm: part of a tapered limb stroke.
-    Limb(Limb),
-    /// A foot: a shoe, joined with its first child (the toe).
-    Foot,
-    /// A hand: a mitten.
-    Hand,
-    /// The head: a disc.
-    Head,
-    /// A neck segment: a tube.
-    Neck,
-    /// A spine segment: the torso.
-    Torso,
-    /// Anything else on one side (clavicle, hip joint, toe, finger): hidden when the body or a
-    /// hand or shoe covers it, else a thin tube.
-    Small,
-}
-
-/// Where a bone's art is drawn, from back to front.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Layer {
-    /// The side away from the viewer, under the body.
-    Far,
-    /// The spine, neck, head and pelvis.
-    Body,
-    /// The side toward the viewer (both sides in a front view), over the body.
-    Near,
-}
 
 /// One bone as the art sees it.
 #[derive(Clone, Debug)]
-pub(crate) struct BoneArt {
-    pub name: String,
-    pub length: f32,
-    pub role: Role,
-    pub layer: Layer,
+struct BoneArt {
+    name: String,
+    length: f32,
+    role: Role,
+    layer: Layer,
     /// The bone's parent (an index into the same list), `None` for the root.
-    pub parent: Option<usize>,
-    /// In a side view, which of the bone's local ±y matters (`+1.0` or `-1.0`): for the
-    /// head, the side the figure faces; for a foot, the sole. `None` in a front view.
-    pub toward: Option<f32>,
+    parent: Option<usize>,
+    /// See [`BoneLook::toward`].
+    toward: Option<f32>,
 }
 
 /// The palette: the ink, and each part's fill on the near side (the far side is darker).
@@ -94,8 +62,9 @@ mod size {
 }
 
 /// How far a shoe's inked outline reaches below the joint at its toe: where the ground
-/// goes under a planted foot.
-pub(crate) fn sole_below_joint(height: f32) -> f32 {
+/// goes under a planted foot (a figure `height` tall).
+#[must_use]
+pub fn sole_below_joint(height: f32) -> f32 {
     (0.5 * size::SHOE[1] + size::INK) * height
 }
 
@@ -265,8 +234,31 @@ impl Plan {
     }
 }
 
-/// The strokes of a figure `height` tall whose bones are `bones`.
-pub(crate) fn strokes(bones: &[BoneArt], height: f32) -> Vec<StrokeFile> {
+/// The strokes of a figure `height` tall: `skeleton` drawn as `looks` says, one look per
+/// bone.
+///
+/// # Panics
+/// If `looks` does not have one entry per bone.
+#[must_use]
+pub fn tube_art(skeleton: &Skeleton, looks: &[BoneLook], height: f32) -> Vec<StrokeFile> {
+    assert_eq!(looks.len(), skeleton.bones().len(), "tube_art: one look per bone");
+    let bones: Vec<BoneArt> = skeleton
+        .bones()
+        .iter()
+        .zip(looks)
+        .map(|(b, look)| BoneArt {
+            name: b.name.clone(),
+            length: b.length,
+            role: look.role,
+            layer: look.layer,
+            parent: b.parent,
+            toward: look.toward,
+        })
+        .collect();
+    strokes(&bones, height)
+}
+
+fn strokes(bones: &[BoneArt], height: f32) -> Vec<StrokeFile> {
     let h = height;
     let plan = Plan::new(bones);
     let Plan {
