@@ -1,5 +1,5 @@
 //! The `toonbend/1` JSON file form: plain serde structs, read once and turned into a
-//! validated [`Rig`](crate::rig2d::Rig), and written by importers (see [`crate::bvh`]).
+//! validated [`Rig`](crate::rig2d::Rig), and written by importers (see [`crate::import`]).
 //! Only the loader and the writers see these types.
 //!
 //! Field names and meanings are documented in `docs/format.md`; the JSON Schema in

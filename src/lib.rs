@@ -73,14 +73,20 @@
 //! ## Layers
 //! - [`bend`]: the math of one bone on one frame, the paper's smoothing, the arc. Depends on
 //!   `glam` alone.
-//! - [`rig2d`] (the validated model), [`format`](mod@format) (its serde file form) and [`load`] (checks,
-//!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends).
+//! - [`rig2d`] (the validated model, with its coordinate [`ranges`](rig2d::ranges) and stroke
+//!   [`path`](rig2d::path)s), [`format`](mod@format) (its serde file form) and [`load`] (the
+//!   checks, SVG path data read the same in every build, limits, the rig errors), [`anim`]
+//!   (sampling and forward kinematics), [`solve`] (a clip's bends).
+//! - [`import`]: what every importer shares, on the model: a skeleton, limbs by name or by
+//!   hand, cartoon tube art sized by the figure, the `toonbend/1` file written from them.
+//! - [`bvh`]: motion capture read, its 3D kinematics, projected onto a plane, its floor
+//!   levelled, and written as a rig through [`import`].
 //! - [`realtime`]: the bends tick by tick, for engines.
-//! - [`bvh`]: motion capture read, projected onto a plane and written as a rig.
 //! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends),
 //!   drawn through [`SolveOptions::sbend`] and [`SolveOptions::bend_torso`] (see
 //!   [`solve::Shaping`]); with `render`, the line of action and speed lines as overlays.
-//! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), and `figure`
+//! - With the `render` feature: `geom` (stroke geometry: the model's paths as kurbo Bezier
+//!   paths, flattened and bent), `render` (tiny-skia), and `figure`
 //!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output),
 //!   and `export` (frames as SVG documents that overlay the PNG frames, or as JSON geometry).
 //!   `bench` holds what `toonbend bench` and the Criterion benches time.
@@ -91,7 +97,7 @@
 //! - `schema` (default): `schemars` derives, for the published JSON Schema.
 //!
 //! With `default-features = false` the crate is the rig model, the format, the bend math, the
-//! real-time bender and the BVH import, on `glam`, `serde`, `serde_json`,
+//! real-time bender and the importers, on `glam`, `serde`, `serde_json`,
 //! `serde_path_to_error` and `thiserror` alone (`docs/embedding.md` shows how to check it):
 //!
 //! ```toml

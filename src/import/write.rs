@@ -151,3 +151,96 @@ fn limits_for(bones: usize, keys: usize, frames: u32) -> Option<LimitsFile> {
     }
     any.then_some(l)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::import::SkeletonBone;
+
+    fn chain(bones: usize) -> Skeleton {
+        let mut s = Skeleton::default();
+        for k in 0..bones {
+            s.push(SkeletonBone {
+                name: format!("b{k}"),
+                reads_as: None,
+                parent: k.checked_sub(1),
+                offset: glam::Vec2::new(if k == 0 { 0.0 } else { 1.0 }, 0.0),
+                rotation: 0.0,
+                length: 1.0,
+            });
+        }
+        s
+    }
+
+    #[test]
+    fn limits_are_raised_only_where_the_defaults_refuse() {
+        let d = Limits::default();
+        let small = RigDraft {
+            fps: 24.0,
+            skeleton: chain(3),
+            v_max: 1.0,
+            clips: vec![ClipKeys {
+                name: "c".into(),
+                frames: d.max_frames,
+                ..ClipKeys::default()
+            }],
+            ..RigDraft::default()
+        };
+        assert!(small.into_file().limits.is_none());
+        let long = RigDraft {
+            fps: 24.0,
+            skeleton: chain(d.max_bones + 1),
+            v_max: 1.0,
+            clips: vec![ClipKeys {
+                name: "c".into(),
+                frames: d.max_frames + 1,
+                ..ClipKeys::default()
+            }],
+            ..RigDraft::default()
+        };
+        let limits = long.into_file().limits.expect("raised");
+        assert_eq!(limits.max_bones, Some(d.max_bones + 1));
+        assert_eq!(limits.max_frames, Some(d.max_frames + 1));
+        assert_eq!(limits.max_keys, None);
+    }
+
+    #[test]
+    fn bones_keys_and_bends_are_written_by_name() {
+        let skeleton = chain(2);
+        let bend = crate::import::LimbPair {
+            side: None,
+            kind: crate::import::LimbKind::Arm,
+            upper: Some(1),
+            lower: None,
+        }
+        .bend(&skeleton, 1, -1);
+        let spin = BoneTimelinesFile {
+            rotate: vec![linear_key(0, 0.0), linear_key(4, 90.0)],
+            ..BoneTimelinesFile::default()
+        };
+        let draft = RigDraft {
+            name: Some("two".into()),
+            fps: 12.0,
+            skeleton,
+            bends: vec![(1, bend)],
+            v_max: 5.0,
+            clips: vec![ClipKeys {
+                name: "spin".into(),
+                frames: 5,
+                looping: true,
+                bones: vec![(1, spin)],
+            }],
+            ground: Some(-2.0),
+            ..RigDraft::default()
+        };
+        let rig = crate::Rig::from_json(&file_text(&draft.into_file())).unwrap();
+        let b1 = rig.bone_id("b1").unwrap();
+        assert_eq!(rig.bone(b1).parent(), rig.bone_id("b0"));
+        assert_eq!(rig.bone(b1).bend().map(|b| b.front), Some(-1.0));
+        let clip = rig.clip(rig.clip_id("spin").unwrap());
+        assert!(clip.looping());
+        assert_eq!(clip.timelines(b1).rotate.len(), 2);
+        assert_eq!(rig.stage().ground(), Some(-2.0));
+        assert_eq!(rig.global_bend().v_max, 5.0);
+    }
+}
