@@ -20,13 +20,15 @@
 mod floor;
 mod import;
 mod looks;
+mod options;
 mod parse;
 mod project;
 mod segments;
 
 /// The limb names a BVH import reads and reports (see [`crate::import`]).
 pub use crate::import::{Limb, Side, limb_of};
-pub use import::{CLIP_NAME, ImportError, ImportOptions, ImportReport, Imported, Plane, import};
+pub use import::{CLIP_NAME, ImportReport, Imported, import};
+pub use options::{ImportError, ImportOptions, Plane};
 
 use glam::{Quat, Vec3};
 use std::fmt;

@@ -5,7 +5,7 @@
 use glam::{Vec2, Vec3};
 
 use super::Bvh;
-use super::import::{ImportOptions, Plane};
+use super::options::{ImportOptions, Plane};
 use super::segments::{Attach, DEGENERATE, Seg};
 use crate::format::BoneTimelinesFile;
 use crate::import::{Skeleton, SkeletonBone, linear_key};

@@ -2,7 +2,7 @@
 //! nonzero length from a joint to its child, named after the joint it starts at.
 
 use super::Bvh;
-use super::import::ImportError;
+use super::options::ImportError;
 
 /// A length below this fraction of its reference is zero: a joint this much closer to its
 /// parent than the longest offset sits on it and makes no bone, and a bone projected this
