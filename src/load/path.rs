@@ -252,6 +252,7 @@ impl Reader<'_> {
 
 /// The pen: where it is, and what the smooth commands reflect; the segments drawn so far.
 struct Pen {
+    /// The segments kept: those up to the limit.
     segments: Vec<PathSegment>,
     /// Segments drawn, including those past the limit (which are only counted).
     count: usize,
@@ -263,6 +264,7 @@ struct Pen {
     last_cubic: Option<DVec2>,
     /// The control point of the last segment, if it was a quadratic (for `T`).
     last_quad: Option<DVec2>,
+    /// Whether the last command closed the subpath.
     closed: bool,
 }
 
