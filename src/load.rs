@@ -7,20 +7,24 @@
 //! that [`ClipBends::solve`](crate::ClipBends::solve) on any loaded rig stays within it.
 //!
 //! Numbers are bounded so that a loaded rig cannot overflow 32-bit floats anywhere down the
-//! line (see [`ranges`]).
+//! line (see [`ranges`](crate::rig2d::ranges)).
 
 mod clips;
+mod error;
 mod issues;
 mod json;
 mod limits;
-pub mod ranges;
+mod nearest;
+mod path;
 mod skeleton;
 mod stage;
 mod strokes;
 
+pub use error::{Issue, LimitExceeded, MAX_LISTED_ISSUES, Problem, RigError};
 pub use limits::Limits;
+pub use nearest::nearest;
+pub use path::PathError;
 
-use crate::error::{LimitExceeded, RigError};
 use crate::rig2d::Rig;
 
 impl Rig {

@@ -38,7 +38,7 @@ impl<'r> ClipRenderer<'r> {
     /// Solves `clip` of `rig` with `options` and frames it for `settings`.
     ///
     /// # Errors
-    /// [`RenderError`] for settings out of range or path data that does not parse.
+    /// [`RenderError`] for settings out of range.
     pub fn new(
         rig: &'r Rig,
         clip: ClipId,
@@ -46,7 +46,7 @@ impl<'r> ClipRenderer<'r> {
         settings: &RenderSettings,
     ) -> Result<ClipRenderer<'r>, RenderError> {
         settings.check()?;
-        let prepared = PreparedRig::new(rig)?;
+        let prepared = PreparedRig::new(rig);
         let bends = ClipBends::solve(rig, clip, options);
         let own = if *options == SolveOptions::default() {
             None
