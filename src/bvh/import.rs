@@ -4,12 +4,12 @@
 
 use glam::{Vec2, Vec3};
 
+use super::capture::{Bvh, JointPose};
 use super::floor::{MIN_CONTACTS, floor_contacts, floor_tilt};
 use super::looks::{front_of, looks};
 use super::options::{ImportError, ImportOptions, Plane};
 use super::project::{figure_height, keys, plane_right, skeleton, tracks};
 use super::segments::{bone_from, merged, segments};
-use super::{Bvh, JointPose};
 use crate::format::RigFile;
 use crate::import::{ClipKeys, Limb, Limbs, RigDraft, Side, file_text, sole_below_joint, tube_art};
 

@@ -5,7 +5,7 @@
 
 use glam::Vec3;
 
-use super::{Bvh, BvhError, BvhProblem, Channel, Joint};
+use super::capture::{Bvh, BvhError, BvhProblem, Channel, Joint};
 
 /// Most joints (end sites included) this reader takes.
 const MAX_JOINTS: usize = 10_000;
@@ -281,7 +281,17 @@ fn header<'a>(
     }
 }
 
-pub(super) fn parse(text: &str) -> Result<Bvh, BvhError> {
+impl Bvh {
+    /// Parses BVH text (CRLF or LF line ends).
+    ///
+    /// # Errors
+    /// A [`BvhError`] naming the line of the first fault.
+    pub fn parse(text: &str) -> Result<Bvh, BvhError> {
+        parse(text)
+    }
+}
+
+fn parse(text: &str) -> Result<Bvh, BvhError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let lines: Vec<&str> = text.lines().collect();
     let (tokens, motion) = tokens(&lines);

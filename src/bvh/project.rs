@@ -4,7 +4,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::Bvh;
+use super::capture::Bvh;
 use super::options::{ImportOptions, Plane};
 use super::segments::{Attach, DEGENERATE, Seg};
 use crate::format::BoneTimelinesFile;

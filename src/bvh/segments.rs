@@ -1,7 +1,7 @@
 //! A capture's joints made into rig bones: the root handle, then one bone per segment of
 //! nonzero length from a joint to its child, named after the joint it starts at.
 
-use super::Bvh;
+use super::capture::Bvh;
 use super::options::ImportError;
 
 /// A length below this fraction of its reference is zero: a joint this much closer to its

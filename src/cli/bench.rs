@@ -16,7 +16,8 @@ use toonbend::figure::SideBySide;
 use toonbend::render::{ClipRenderer, FrameWorker, RenderSettings};
 use toonbend::{ClipId, Rig, SolveOptions};
 
-use super::common::{bad_input, choose_clip, load_rig};
+use super::common::{choose_clip, load_rig};
+use super::fault::bad_input;
 use super::frames::{encode_frames, pool, thread_count};
 use super::output::{PendingFile, Size, check_extension, check_output, parse_size};
 use super::render::{PngArgs, parse_threads};

@@ -1,50 +1,17 @@
 //! What the subcommands share: reading a rig with the file named in errors, choosing a clip,
-//! the bend flags, and the exit code of an error.
+//! and the bend flags.
 
 use std::path::{Path, PathBuf};
 use toonbend::words::Named;
-use toonbend::{BendTuning, ClipId, Curve, MotionSpace, Rig, RigError, Smoothing, SolveOptions};
+use toonbend::{BendTuning, ClipId, Curve, MotionSpace, Rig, Smoothing, SolveOptions};
 
+use super::fault::bad_input;
 use super::input;
 
 /// The built-in example character, embedded so that it works from any directory.
 pub const BUILTIN_WALKER: &str = include_str!("../../examples/walk_cycle/walker.json");
 /// The name that selects it on the command line.
 pub const BUILTIN_WALKER_NAME: &str = "builtin:walker";
-
-/// A fault in what the user gave: a bad file, a bad flag value. Exits with code 2.
-#[derive(Debug)]
-pub struct BadInput(pub String);
-
-impl std::fmt::Display for BadInput {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for BadInput {}
-
-/// 2 for bad input or usage anywhere in the chain, 1 otherwise.
-pub fn exit_code(e: &anyhow::Error) -> u8 {
-    if e.chain().any(|c| c.is::<BadInput>() || c.is::<RigError>()) {
-        2
-    } else {
-        1
-    }
-}
-
-/// Whether the error is a write to a pipe whose reader has gone.
-pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
-    e.chain().any(|c| {
-        c.downcast_ref::<std::io::Error>()
-            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
-    })
-}
-
-/// A bad-input error with a message.
-pub fn bad_input(message: impl Into<String>) -> anyhow::Error {
-    anyhow::Error::new(BadInput(message.into()))
-}
 
 /// Reads and validates a rig; errors name the file, and each line of a list of problems
 /// starts with it.

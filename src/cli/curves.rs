@@ -6,7 +6,7 @@ use anyhow::Context;
 use toonbend::encode::{PngCompression, encode_png};
 use toonbend::figure::{CurvePlot, FigureError, plot_curves};
 
-use super::common::bad_input;
+use super::fault::bad_input;
 use super::output::{Size, check_extension, check_output, parse_size, write_file};
 
 /// `toonbend curves -o FILE.png`.

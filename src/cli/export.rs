@@ -7,7 +7,8 @@ use std::path::PathBuf;
 
 use toonbend::export::{GeometryFile, frame_geometry, frame_svg};
 
-use super::common::{bad_input, choose_clip, load_rig};
+use super::common::{choose_clip, load_rig};
+use super::fault::bad_input;
 use super::look::{LookArgs, frames_asked, progress_bar};
 use super::output::{FrameRange, atomic_write, check_out_dir, check_output, create_out_dir};
 use toonbend::encode::frame_file_name as frame_file;

@@ -7,7 +7,8 @@ use toonbend::encode::{EncodeError, PngCompression, encode_png};
 use toonbend::figure::{self, CurvePlot, FigureError, SheetLayout, SheetStyle};
 use toonbend::{ClipBends, ClipId, Rig, SolveOptions};
 
-use super::common::{BUILTIN_WALKER, BendFlags, bad_input, choose_clip, load_rig};
+use super::common::{BUILTIN_WALKER, BendFlags, choose_clip, load_rig};
+use super::fault::bad_input;
 use super::output::{Size, check_extension, check_output, parse_size, write_file};
 
 /// `toonbend compare RIG -o FILE.png [--gif FILE.gif]`.

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 use toonbend::Rig;
 use toonbend::bvh::{Bvh, ImportOptions, Plane, import};
 
-use super::common::{bad_input, words};
+use super::common::words;
+use super::fault::bad_input;
 use super::input::{limits, read_text};
 use super::output::{check_output, write_file};
 

@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 
 use toonbend::Limits;
 
-use super::common::bad_input;
+use super::fault::bad_input;
 
 /// The limits every input is read with: the defaults changed by the global flags.
 static LIMITS: OnceLock<Limits> = OnceLock::new();

@@ -10,7 +10,8 @@ use toonbend::render::{ClipRenderer, Framing, MAX_LOOPED_FRAME, RenderSettings};
 use toonbend::{ClipId, Rig, SolveOptions};
 
 use super::beyond::OverlayArgs;
-use super::common::{BendFlags, bad_input};
+use super::common::BendFlags;
+use super::fault::bad_input;
 use super::output::{FrameRange, Size};
 
 /// The look flags of the commands that draw: the bends and the canvas.

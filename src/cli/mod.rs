@@ -5,6 +5,7 @@ mod beyond;
 mod common;
 mod curves;
 mod export;
+mod fault;
 mod figures;
 mod frames;
 mod import_bvh;
@@ -17,7 +18,7 @@ mod render;
 
 use clap::{Parser, Subcommand};
 
-pub use common::{exit_code, is_broken_pipe};
+pub use fault::{exit_code, is_broken_pipe};
 
 const AFTER_HELP: &str = "\
 Exit codes:

@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::Context;
 
-use super::common::bad_input;
+use super::fault::bad_input;
 
 /// Makes temporary names unique when several files are written at once.
 static TEMP_SERIAL: AtomicU64 = AtomicU64::new(0);

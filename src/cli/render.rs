@@ -11,7 +11,8 @@ use toonbend::encode::{
 };
 use toonbend::render::{ClipRenderer, FrameWorker};
 
-use super::common::{bad_input, choose_clip, load_rig};
+use super::common::{choose_clip, load_rig};
+use super::fault::bad_input;
 use super::frames::{encode_frames, pool, thread_count, write_png_files};
 use super::look::{LookArgs, frames_asked, progress_bar};
 use super::output::{

@@ -7,8 +7,9 @@ use std::io::Write;
 
 use tiny_skia::Pixmap;
 
-use super::{FigureError, SheetLayout, SheetStyle, SideBySide, SweepLayout};
-use super::{compose_sheet, compose_sweep};
+use super::error::{FigureError, new_pixmap};
+use super::sheet::{SheetLayout, SheetStyle, SweepLayout, compose_sheet, compose_sweep};
+use super::side_by_side::SideBySide;
 use crate::encode::{GifOptions, GifWriter};
 use crate::render::{ClipRenderer, RenderError, RenderSettings};
 use crate::rig2d::{ClipId, Rig};
@@ -112,10 +113,7 @@ pub fn comparison_gif<W: Write>(
         height: h,
         reason: "expected a drawable area",
     })?;
-    let (mut left, mut right) = (
-        super::new_pixmap(cell_w, cell_h)?,
-        super::new_pixmap(cell_w, cell_h)?,
-    );
+    let (mut left, mut right) = (new_pixmap(cell_w, cell_h)?, new_pixmap(cell_w, cell_h)?);
     for frame in 0..pair.bent.frames() {
         pair.straight.render_frame(frame, &mut left)?;
         pair.bent.render_frame(frame, &mut right)?;

@@ -8,7 +8,7 @@
 
 use glam::Vec2;
 
-use super::FigureError;
+use super::error::FigureError;
 use crate::bend::{self, Curve};
 
 /// What the Figure 8 plot shows and how large it is.

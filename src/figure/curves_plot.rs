@@ -12,7 +12,7 @@ use plotters::prelude::*;
 use tiny_skia::Pixmap;
 
 use super::curves::{CurvePlot, CurveSeries};
-use super::{FigureError, new_pixmap};
+use super::error::{FigureError, new_pixmap};
 use crate::bend::Curve;
 
 /// The family name the shipped font is registered under in plotters.

@@ -6,8 +6,9 @@
 
 use tiny_skia::{Color, Paint, Pixmap, PixmapPaint, Rect, Transform};
 
+use super::colours;
+use super::error::{FigureError, check_cell, new_pixmap};
 use super::text::{Align, Font, TextStyle};
-use super::{FigureError, check_cell, new_pixmap};
 
 /// The width the default sizes are chosen for.
 const BASE_WIDTH: f32 = 1600.0;
@@ -69,10 +70,10 @@ impl SheetStyle {
             number_px: (22.0 * k).max(8.0),
             title: None,
             title_px: (34.0 * k).max(10.0),
-            background: super::paper(),
-            ink: super::ink(),
-            muted: super::muted(),
-            rule: super::rule(),
+            background: colours::paper(),
+            ink: colours::ink(),
+            muted: colours::muted(),
+            rule: colours::rule(),
         }
     }
 

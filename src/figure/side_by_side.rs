@@ -5,8 +5,9 @@
 
 use tiny_skia::{Pixmap, PixmapPaint, Transform};
 
+use super::colours;
+use super::error::{FigureError, check_cell, new_pixmap};
 use super::text::{Align, Font, TextStyle};
-use super::{FigureError, check_cell, new_pixmap};
 
 /// Lays out and composes `left | right` frames of one size with a label above each.
 #[derive(Clone, Debug)]
@@ -41,9 +42,9 @@ impl SideBySide {
         let width = 2 * margin + 2 * cell_w + gap;
         let height = 2 * margin + label_h + cell_h;
         let mut template = new_pixmap(width, height)?;
-        template.fill(super::paper());
+        template.fill(colours::paper());
         let font = Font::ubuntu_light();
-        let style = TextStyle::new(label_px, super::ink()).aligned(Align::Center);
+        let style = TextStyle::new(label_px, colours::ink()).aligned(Align::Center);
         let baseline = margin as f32 + (label_h as f32 + font.ascent(label_px) * 0.75) / 2.0;
         for (i, text) in [left, right].into_iter().enumerate() {
             let centre = (margin + i as u32 * (cell_w + gap)) as f32 + cell_w as f32 / 2.0;
@@ -57,7 +58,7 @@ impl SideBySide {
             (label_h + cell_h) as f32,
         ) {
             let mut paint = tiny_skia::Paint::default();
-            paint.set_color(super::rule());
+            paint.set_color(colours::rule());
             template.fill_rect(rule, &paint, Transform::identity(), None);
         }
         Ok(SideBySide {

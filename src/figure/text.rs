@@ -6,7 +6,8 @@ use std::sync::OnceLock;
 use ab_glyph::{Font as _, FontRef, GlyphId, PxScale, ScaleFont, point};
 use tiny_skia::{Color, Pixmap};
 
-use super::FigureError;
+use super::colours;
+use super::error::FigureError;
 
 /// Where the anchor `x` of a label is: at its left end, its middle or its right end.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -36,7 +37,7 @@ impl Default for TextStyle {
     fn default() -> Self {
         TextStyle {
             px: 20.0,
-            color: super::ink(),
+            color: colours::ink(),
             align: Align::Left,
         }
     }

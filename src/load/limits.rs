@@ -1,6 +1,6 @@
 //! Caps against runaway input, and the counts checked against them before any work.
 
-use super::{LimitExceeded, RigError};
+use super::error::{LimitExceeded, RigError};
 use crate::format::{LimitsFile, RigFile};
 
 /// Caps against runaway input, each checked before the work it protects.

@@ -92,9 +92,12 @@ fn no_two_files_import_each_other_directly_or_round_a_circle() {
                 (f.as_str(), to)
             })
             .collect();
-        if let Some(circle) = find_circle(&file_graph) {
-            panic!("{name}: files import round a circle: {}", circle.join(" -> "));
-        }
+        let circles = knots(&file_graph);
+        assert!(
+            circles.is_empty(),
+            "{name}: files that import round a circle, each with one circle through it:\n{}",
+            circles.join("\n")
+        );
         // The same between top-level modules, each taken as a whole.
         let mut module_graph: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
         for s in files.values() {
@@ -106,9 +109,12 @@ fn no_two_files_import_each_other_directly_or_round_a_circle() {
                 }
             }
         }
-        if let Some(circle) = find_circle(&module_graph) {
-            panic!("{name}: modules import round a circle: {}", circle.join(" -> "));
-        }
+        let circles = knots(&module_graph);
+        assert!(
+            circles.is_empty(),
+            "{name}: modules that import round a circle:\n{}",
+            circles.join("\n")
+        );
     }
 }
 
@@ -261,12 +267,17 @@ fn strip(text: &str) -> String {
 fn paths_in(code: &str) -> Vec<Vec<String>> {
     let mut out = Vec::new();
     let mut rest = code;
+    // The code outside `use` declarations, for the inline paths.
+    let mut inline = String::with_capacity(code.len());
     while let Some(at) = find_word(rest, "use") {
         let after = &rest[at + 3..];
         let Some(end) = after.find(';') else { break };
         out.extend(use_paths(&rest[at..at + 3 + end + 1]));
+        inline.push_str(&rest[..at]);
         rest = &after[end + 1..];
     }
+    inline.push_str(rest);
+    let code = inline.as_str();
     for start in ["crate::", "super::", "self::"] {
         let mut from = 0;
         while let Some(at) = code[from..].find(start) {
@@ -397,6 +408,24 @@ fn tree(tokens: &[String], at: &mut usize, mut prefix: Vec<String>, out: &mut Ve
         }
     }
     out.push(prefix);
+}
+
+/// Every knot of `graph` (a set of nodes each reachable from the others), shown as one circle
+/// through its first node: removing a circle's edges one at a time finds the next.
+fn knots(graph: &BTreeMap<&str, BTreeSet<&str>>) -> Vec<String> {
+    let mut g = graph.clone();
+    let mut out = Vec::new();
+    while let Some(circle) = find_circle(&g) {
+        out.push(circle.join(" -> "));
+        // Cut the circle's first edge and look again.
+        if let Some(to) = g.get_mut(circle[0]) {
+            to.remove(circle[1]);
+        }
+        if out.len() > 50 {
+            break;
+        }
+    }
+    out
 }
 
 /// A circle in `graph` (its nodes, the first repeated at the end), if there is one.
