@@ -41,8 +41,8 @@ pub(crate) mod stage;
 
 pub use clip::ClipRenderer;
 pub use compose::{
-    CHARACTER_GROUP, Fade, InkedLine, Layer, Painter, Part, PathStyle, PlacedFade, Scene, paint_scene,
-    paint_strokes,
+    CHARACTER_GROUP, Fade, GroupStack, InkedLine, Layer, Painter, Part, PathStyle, PlacedFade, Scene,
+    paint_scene, paint_strokes,
 };
 pub use frame::FrameWorker;
 pub use overlay::{LINE_OF_ACTION, Overlays};

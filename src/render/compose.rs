@@ -119,6 +119,36 @@ pub trait Painter {
     fn fade(&mut self, fade: &Fade<'_>);
 }
 
+/// The transforms of a painter's open groups, for painters that map every point to pixels
+/// themselves: [`GroupStack::current`] is the innermost group's transform composed with
+/// those around it (the identity outside every group).
+#[derive(Clone, Debug, Default)]
+pub struct GroupStack {
+    open: Vec<Transform>,
+}
+
+impl GroupStack {
+    /// Opens a group placed by `transform` inside the current one.
+    pub fn push(&mut self, transform: Transform) {
+        let inner = match self.open.last() {
+            Some(outer) => outer.pre_concat(transform),
+            None => transform,
+        };
+        self.open.push(inner);
+    }
+
+    /// Closes the innermost group.
+    pub fn pop(&mut self) {
+        self.open.pop();
+    }
+
+    /// Where the current group's coordinates go on the canvas.
+    #[must_use]
+    pub fn current(&self) -> Transform {
+        self.open.last().copied().unwrap_or_default()
+    }
+}
+
 /// A speed line placed among the strokes: painted just before stroke `at` (drawing order).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlacedFade {

@@ -9,7 +9,7 @@ use serde::Serialize;
 use tiny_skia::Transform;
 
 use super::clip::ClipRenderer;
-use super::compose::{Fade, Painter, Part, PathStyle, paint_scene};
+use super::compose::{Fade, GroupStack, Painter, Part, PathStyle, paint_scene};
 use super::scratch::FrameScratch;
 use super::stage::{self, GroundMarks, ShadowOval};
 use crate::geom::Polylines;
@@ -92,13 +92,13 @@ fn rgba(c: Rgba) -> [u8; 4] {
 #[derive(Default)]
 struct Recorder {
     /// The open groups' transforms, innermost last.
-    groups: Vec<Transform>,
+    groups: GroupStack,
     drawing: FrameDrawing,
 }
 
 impl Recorder {
     fn transform(&self) -> Transform {
-        self.groups.last().copied().unwrap_or_default()
+        self.groups.current()
     }
 
     fn point(&self, p: Vec2) -> [f32; 2] {
@@ -156,11 +156,7 @@ impl Painter for Recorder {
     }
 
     fn begin_group(&mut self, _name: &str, transform: Transform) {
-        let inner = match self.groups.last() {
-            Some(outer) => outer.pre_concat(transform),
-            None => transform,
-        };
-        self.groups.push(inner);
+        self.groups.push(transform);
     }
 
     fn end_group(&mut self) {

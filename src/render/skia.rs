@@ -7,7 +7,7 @@ use tiny_skia::{
     RadialGradient, Rect, SpreadMode, Stroke, Transform,
 };
 
-use super::compose::{Fade, Painter, Part, PathStyle, paint_strokes};
+use super::compose::{Fade, GroupStack, Painter, Part, PathStyle, paint_strokes};
 use super::stage::{GroundMarks, SHADOW, SHADOW_STOPS, ShadowOval};
 use crate::geom::{Bounds, DeformedFrame, Polylines};
 use crate::rig2d::{Rgba, YAxis};
@@ -40,7 +40,7 @@ pub fn draw_frame(frame: &DeformedFrame, transform: Transform, pixmap: &mut Pixm
 pub struct PixmapPainter<'p, 'q> {
     pixmap: &'p mut PixmapMut<'q>,
     /// The open groups' transforms, innermost last.
-    groups: Vec<Transform>,
+    groups: GroupStack,
 }
 
 impl<'p, 'q> PixmapPainter<'p, 'q> {
@@ -48,12 +48,12 @@ impl<'p, 'q> PixmapPainter<'p, 'q> {
     pub fn new(pixmap: &'p mut PixmapMut<'q>) -> PixmapPainter<'p, 'q> {
         PixmapPainter {
             pixmap,
-            groups: Vec::new(),
+            groups: GroupStack::default(),
         }
     }
 
     fn transform(&self) -> Transform {
-        self.groups.last().copied().unwrap_or_default()
+        self.groups.current()
     }
 }
 
@@ -126,11 +126,7 @@ impl Painter for PixmapPainter<'_, '_> {
     }
 
     fn begin_group(&mut self, _name: &str, transform: Transform) {
-        let inner = match self.groups.last() {
-            Some(outer) => outer.pre_concat(transform),
-            None => transform,
-        };
-        self.groups.push(inner);
+        self.groups.push(transform);
     }
 
     fn end_group(&mut self) {
