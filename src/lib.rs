@@ -86,6 +86,8 @@
 //!   hand, cartoon tube art sized by the figure, the `toonbend/1` file written from them.
 //! - [`bvh`]: motion capture read, its 3D kinematics, projected onto a plane, its floor
 //!   levelled, and written as a rig through [`import`].
+//! - [`spine`]: Spine 4.x skeletons read and posed as Spine composes its transforms, and
+//!   written as a rig through [`import`] (the other way, with `render`: `export::spine`).
 //! - [`realtime`]: the bends tick by tick, for engines.
 //! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends),
 //!   drawn through [`SolveOptions::sbend`] and [`SolveOptions::bend_torso`] (see
@@ -147,6 +149,7 @@ pub mod rig2d;
 pub mod sbend;
 pub mod smoothing;
 pub mod solve;
+pub mod spine;
 pub mod words;
 
 pub use anim::{BonePose, Pose, sample, sample_into};

@@ -27,6 +27,7 @@ const LAYERS: &[(&str, &[&str])] = &[
             "line_of_action",
             "import",
             "bvh",
+            "spine",
         ],
     ),
     ("solve", &["solve", "realtime"]),
