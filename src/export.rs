@@ -38,6 +38,7 @@
 //! ```
 
 mod json;
+pub mod spine;
 mod svg;
 
 pub use json::{

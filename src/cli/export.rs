@@ -25,7 +25,9 @@ pub struct ExportArgs {
     #[arg(long)]
     clip: Option<String>,
     /// `svg`: DIR/frame_0000.svg, ... drawing what the PNG frames show; `json`:
-    /// DIR/frame_0000.json, ... with each stroke's bent outline as polygons (docs/export.md).
+    /// DIR/frame_0000.json, ... with each stroke's bent outline as polygons (docs/export.md);
+    /// `spine`: DIR/NAME.json, DIR/NAME.atlas and DIR/NAME.png, a Spine 4.2 skeleton whose
+    /// animations (every clip, or --clip) play the bent art.
     #[arg(long, value_name = "FORMAT")]
     format: ExportFormat,
     /// The directory for the files (created if absent).
@@ -51,9 +53,13 @@ pub struct ExportArgs {
 enum ExportFormat {
     Svg,
     Json,
+    Spine,
 }
 
 pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
+    if a.format == ExportFormat::Spine {
+        return super::export_spine::export_spine(&a.rig, a.clip.as_deref(), &a.look, a.frames.is_some(), a.single_file, &a.out, a.force);
+    }
     let rig = load_rig(&a.rig)?;
     // Every check comes before the first byte is written.
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
@@ -80,7 +86,7 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
     let bar = progress_bar(a.quiet, (range.last - range.first + 1) as u64);
     let ext = match a.format {
         ExportFormat::Svg => "svg",
-        ExportFormat::Json => "json",
+        ExportFormat::Json | ExportFormat::Spine => "json",
     };
     if a.single_file {
         let mut file = GeometryFile::new(&renderer);
@@ -100,7 +106,7 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
             .try_for_each(|t| -> anyhow::Result<()> {
                 let bytes = match a.format {
                     ExportFormat::Svg => frame_svg(&renderer, t).context("exporting")?.into_bytes(),
-                    ExportFormat::Json => {
+                    ExportFormat::Json | ExportFormat::Spine => {
                         let mut file = GeometryFile::new(&renderer);
                         file.frames
                             .push(frame_geometry(&renderer, t).context("exporting")?);

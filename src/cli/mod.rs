@@ -5,10 +5,12 @@ mod beyond;
 mod common;
 mod curves;
 mod export;
+mod export_spine;
 mod fault;
 mod figures;
 mod frames;
 mod import_bvh;
+mod import_spine;
 mod input;
 mod inspect;
 mod look;
@@ -59,6 +61,8 @@ enum Command {
     Curves(curves::CurvesArgs),
     /// Import a BVH motion capture as a rig: projected onto a plane, limbs found by name.
     ImportBvh(import_bvh::ImportBvhArgs),
+    /// Import a Spine 4.x JSON skeleton and its animations as a rig, limbs found by name.
+    ImportSpine(import_spine::ImportSpineArgs),
     /// Render a clip's frames as PNG files: DIR/frame_0000.png, ...
     Render(render::RenderArgs),
     /// Render one frame of a clip as a PNG file.
@@ -84,6 +88,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Sweep(a) => figures::sweep(&a),
         Command::Demo(a) => figures::demo(&a),
         Command::ImportBvh(a) => import_bvh::import_bvh(&a),
+        Command::ImportSpine(a) => import_spine::import_spine(&a),
         Command::Render(a) => render::render(&a),
         Command::Still(a) => render::still(&a),
         Command::Export(a) => export::export(&a),

@@ -357,16 +357,16 @@ fn is_empty(t: &BoneTimelinesFile) -> bool {
 }
 
 /// Whether a clip's last frame is its first again, so it loops: every rotation and stretch
-/// back where it started, and every translation but a root's (a walk travels on).
+/// back where it started. Translations may have moved on: a looping clip's next cycle goes on
+/// from where the last left off (a walk travels).
 fn loops(keys: &[BoneTimelinesFile]) -> bool {
     let same = |a: f32, b: f32| f64::from((a - b).abs()) < 10.0 * SAME_POSE;
-    keys.iter().enumerate().all(|(k, t)| {
-        let ends = |v: &[crate::format::KeyFile<f32>]| v.first().zip(v.last()).is_none_or(|(a, b)| same(a.value, b.value));
-        let moved = t.translate.first().zip(t.translate.last()).is_some_and(|(a, b)| {
-            !(same(a.value[0], b.value[0]) && same(a.value[1], b.value[1]))
-        });
-        ends(&t.rotate) && ends(&t.stretch) && (k == 0 || !moved)
-    })
+    let ends = |v: &[crate::format::KeyFile<f32>]| {
+        v.first()
+            .zip(v.last())
+            .is_none_or(|(a, b)| same(a.value, b.value))
+    };
+    keys.iter().all(|t| ends(&t.rotate) && ends(&t.stretch))
 }
 
 /// An angle into `(-pi, pi]`.
