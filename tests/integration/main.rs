@@ -48,6 +48,9 @@ mod rig_properties;
 #[cfg(feature = "schema")]
 mod schema;
 #[cfg(feature = "render")]
+mod spine_export;
+mod spine_import;
+#[cfg(feature = "render")]
 mod stage;
 mod support;
 mod words;

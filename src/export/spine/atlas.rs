@@ -100,17 +100,13 @@ impl Atlas {
         Ok(Atlas { width, height, texels })
     }
 
-    /// Where a point of a cell's art (Spine axes) is on the page, as a fraction of its size.
+    /// Where a point of a cell's art (Spine axes, y up) is in its region, as a fraction of
+    /// the region's size from its top-left corner: a mesh's `uvs` are relative to its region,
+    /// which the runtime finds on the page through the atlas.
     pub(super) fn uv(&self, cell: &Cell, p: Vec2) -> Vec2 {
-        let px = self.pixel(cell, p);
-        Vec2::new(px.x / self.width as f32, px.y / self.height as f32)
-    }
-
-    /// Where a point of a cell's art (Spine axes, y up) is on the page, in pixels (y down).
-    fn pixel(&self, cell: &Cell, p: Vec2) -> Vec2 {
         Vec2::new(
-            cell.x as f32 + (p.x - cell.min.x) * self.texels,
-            cell.y as f32 + (cell.max.y - p.y) * self.texels,
+            (p.x - cell.min.x) * self.texels / cell.width as f32,
+            (cell.max.y - p.y) * self.texels / cell.height as f32,
         )
     }
 

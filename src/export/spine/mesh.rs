@@ -268,9 +268,84 @@ impl Mesh {
                     };
                     place(out, st, c, c_out, t_in.perp(), t_out.perp(), t_in.perp_dot(t_out));
                 }
+                for (i, st) in stations.iter().enumerate() {
+                    if st.kind == StationKind::Join {
+                        inner_corners(stations, i, out);
+                    }
+                }
             }
         }
     }
+}
+
+/// Segments of a limb's edge looked along on each side of a join for where they cross.
+const CROSSING_REACH: usize = 12;
+
+/// A join's inner side where toonbend's tube has it: where the edges coming in and going out
+/// cross (on bent bones they are arcs, and the miter of their end directions misses them).
+fn inner_corners(stations: &[Station], join: usize, out: &mut [Vec2]) {
+    let js = JOIN_SEGMENTS as u32;
+    let cs = CAP_SEGMENTS as u32;
+    // The edge vertex of a station on one side (0 left, 1 right), coming in or going out.
+    let edge = |st: &Station, side: usize, going_out: bool| -> u32 {
+        let f = st.first;
+        match (st.kind, side, going_out) {
+            (StationKind::Row, 0, _) => f,
+            (StationKind::Row, _, _) => f + 2,
+            (StationKind::Join, 0, false) => f + 1,
+            (StationKind::Join, 0, true) => f + 1 + js,
+            (StationKind::Join, _, false) => f + 2 + js,
+            (StationKind::Join, _, true) => f + 2 + 2 * js,
+            (StationKind::Start, 0, _) => f + 1,
+            (StationKind::Start, _, _) => f + 1 + cs,
+            (StationKind::End, 0, _) => f + 1 + cs,
+            (StationKind::End, _, _) => f + 1,
+        }
+    };
+    let st = &stations[join];
+    for side in 0..2 {
+        // Back from the join to the run's start, and on to its end.
+        let mut back = vec![out[edge(st, side, false) as usize]];
+        for prev in stations[..join].iter().rev().take(CROSSING_REACH) {
+            back.push(out[edge(prev, side, true) as usize]);
+            if prev.kind != StationKind::Row {
+                break;
+            }
+        }
+        let mut ahead = vec![out[edge(st, side, true) as usize]];
+        for next in stations[join + 1..].iter().take(CROSSING_REACH) {
+            ahead.push(out[edge(next, side, false) as usize]);
+            if next.kind != StationKind::Row {
+                break;
+            }
+        }
+        let first = edge(st, side, false) as usize;
+        let c = out[st.first as usize];
+        let middle = out[first + JOIN_SEGMENTS / 2];
+        // The outer side (a miter, or round: its middle no farther out than the half-width),
+        // or no turn.
+        if out[first] == out[first + JOIN_SEGMENTS] || middle.distance(c) <= st.half * (1.0 + 1e-4) {
+            continue;
+        }
+        let crossing = back.windows(2).find_map(|a| ahead.windows(2).find_map(|b| cross(a[0], a[1], b[0], b[1])));
+        // Edges that never cross (too short to): the miter.
+        let p = crossing.unwrap_or(middle);
+        for v in &mut out[first..=first + JOIN_SEGMENTS] {
+            *v = p;
+        }
+    }
+}
+
+/// Where segments `a0 a1` and `b0 b1` cross, if they do.
+fn cross(a0: Vec2, a1: Vec2, b0: Vec2, b1: Vec2) -> Option<Vec2> {
+    let (da, db) = (a1 - a0, b1 - b0);
+    let den = da.perp_dot(db);
+    if den.abs() < 1e-12 {
+        return None;
+    }
+    let t = (b0 - a0).perp_dot(db) / den;
+    let u = (b0 - a0).perp_dot(da) / den;
+    ((0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u)).then(|| a0 + da * t)
 }
 
 /// The vertices of one station about centre `c` (`c_out` the centre going out, at a join of
@@ -304,11 +379,17 @@ fn place(out: &mut [Vec2], st: &Station, c: Vec2, c_out: Vec2, n_in: Vec2, n_out
                 // Turning left (positive), the left side is the inner one.
                 let outer = side * turn < 0.0;
                 for j in 0..=JOIN_SEGMENTS {
-                    out[start + j] = if outer && turn.abs() > ROUND_TURN {
+                    out[start + j] = if turn.abs() < 1e-6 {
+                        c + n_in * (side * h)
+                    } else if outer && turn.abs() > ROUND_TURN {
                         let a = turn * j as f32 / JOIN_SEGMENTS as f32;
                         c + Vec2::from_angle(a).rotate(n_in) * (side * h)
-                    } else if turn.abs() < 1e-6 {
+                    } else if !outer && j == 0 {
+                        // The inner side's ends, until `inner_corners` finds where the edges
+                        // cross: the edge coming in, and the edge going out.
                         c + n_in * (side * h)
+                    } else if !outer && j == JOIN_SEGMENTS {
+                        c + n_out * (side * h)
                     } else {
                         c + miter * (side * h)
                     };
