@@ -79,7 +79,7 @@ pub fn read_skeleton(text: &str) -> Result<SpineSkeleton, SpineError> {
     let root: Value = serde_json::from_str(text).map_err(|e| {
         SpineError::at(
             format!("line {} column {}", e.line(), e.column()),
-            format!("not JSON: {e}"),
+            format!("not JSON: {}", e.to_string().split(" at line ").next().unwrap_or_default()),
         )
     })?;
     let root = object(&root, "")?;

@@ -4,8 +4,9 @@
 //! stderr with the file named, print nothing to stdout, write no file, and not panic.
 //!
 //! `NAME.expect` holds one fragment a line (each must appear in stderr), and settings:
-//! - `@commands inspect render`: run only these subcommands (default: all). A case for a
-//!   subcommand not in the table yet is skipped with a note.
+//! - `@commands inspect render`: run only these subcommands (default: every subcommand that
+//!   reads a rig). A case for a subcommand not in the table yet is skipped with a note. An
+//!   importer's cases (a Spine skeleton, say) name it: `@commands import-spine`.
 //! - `@args --clip nope`: arguments after the rig. The defect is then in the flags, and the
 //!   message names the flag instead of the file.
 
@@ -20,6 +21,9 @@ use crate::support::root;
 struct Subcommand {
     name: &'static str,
     args: &'static [&'static str],
+    /// Whether a case that names no subcommand runs through it: every reader of a rig does,
+    /// an importer (which reads another format) only for the cases that name it.
+    reads_rigs: bool,
 }
 
 /// Every subcommand that reads a rig. Each must refuse every case the same way.
@@ -27,14 +31,22 @@ const SUBCOMMANDS: &[Subcommand] = &[
     Subcommand {
         name: "validate",
         args: &["validate", "{rig}"],
+        reads_rigs: true,
     },
     Subcommand {
         name: "inspect",
         args: &["inspect", "{rig}"],
+        reads_rigs: true,
     },
     Subcommand {
         name: "render",
         args: &["render", "{rig}", "--out", "{out}", "--size", "64x64", "--quiet"],
+        reads_rigs: true,
+    },
+    Subcommand {
+        name: "import-spine",
+        args: &["import-spine", "{rig}", "-o", "{out}"],
+        reads_rigs: false,
     },
 ];
 
@@ -188,11 +200,11 @@ fn every_bad_input_is_refused_with_its_place() {
             }
         }
         for sub in SUBCOMMANDS {
-            if case
-                .commands
-                .as_ref()
-                .is_some_and(|c| !c.iter().any(|n| n == sub.name))
-            {
+            let runs_here = match &case.commands {
+                Some(c) => c.iter().any(|n| n == sub.name),
+                None => sub.reads_rigs,
+            };
+            if !runs_here {
                 continue;
             }
             let cwd = scratch(&format!("{}-{}", case.name, sub.name));
@@ -242,7 +254,7 @@ fn the_corpus_checker_catches_a_wrong_expectation() {
 #[test]
 fn the_good_rig_passes_every_subcommand() {
     let good = root().join("tests/data/good_leg.json");
-    for sub in SUBCOMMANDS {
+    for sub in SUBCOMMANDS.iter().filter(|s| s.reads_rigs) {
         let cwd = scratch(&format!("good-{}", sub.name));
         let out = run(sub, &good, &[], &cwd);
         assert_eq!(
