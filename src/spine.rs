@@ -38,7 +38,7 @@ pub use import::{Constraints, DEFAULT_FPS, SpineImportOptions, SpineImportReport
 pub use pose::{At, World, pose_into};
 pub use read::read_skeleton;
 pub use skeleton::{
-    BoneTimelines, CHANNELS, ChannelKind, Constraint, ConstraintKind, Inherit, Local, SpineAnimation, SpineBone,
-    SpineSkeleton, SpineSlot,
+    BoneTimelines, CHANNELS, ChannelKind, Constraint, ConstraintKind, Inherit, Local, SpineAnimation,
+    SpineBone, SpineSkeleton, SpineSlot,
 };
 pub use timeline::{Channel, Curve, Key};

@@ -58,7 +58,15 @@ enum ExportFormat {
 
 pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
     if a.format == ExportFormat::Spine {
-        return super::export_spine::export_spine(&a.rig, a.clip.as_deref(), &a.look, a.frames.is_some(), a.single_file, &a.out, a.force);
+        return super::export_spine::export_spine(
+            &a.rig,
+            a.clip.as_deref(),
+            &a.look,
+            a.frames.is_some(),
+            a.single_file,
+            &a.out,
+            a.force,
+        );
     }
     let rig = load_rig(&a.rig)?;
     // Every check comes before the first byte is written.

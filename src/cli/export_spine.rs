@@ -37,7 +37,11 @@ pub fn export_spine(
     }
     let clips = match clip {
         Some(_) => vec![choose_clip(&rig, clip, rig_path)?],
-        None => rig.clips().iter().filter_map(|c| rig.clip_id(c.name())).collect::<Vec<_>>(),
+        None => rig
+            .clips()
+            .iter()
+            .filter_map(|c| rig.clip_id(c.name()))
+            .collect::<Vec<_>>(),
     };
     if clips.is_empty() {
         return Err(bad_input(format!(
@@ -46,9 +50,11 @@ pub fn export_spine(
         )));
     }
     let look = look.check()?;
-    let name = file_name(rig.name().map(str::to_string).or_else(|| {
-        rig_path.file_stem().map(|s| s.to_string_lossy().into_owned())
-    }));
+    let name = file_name(
+        rig.name()
+            .map(str::to_string)
+            .or_else(|| rig_path.file_stem().map(|s| s.to_string_lossy().into_owned())),
+    );
     check_out_dir(out, force)?;
     let paths = ["json", "atlas", "png"].map(|ext| out.join(format!("{name}.{ext}")));
     if out.is_dir() {
@@ -80,7 +86,17 @@ fn file_name(name: Option<String>) -> String {
     let name: String = name
         .unwrap_or_default()
         .chars()
-        .map(|c| if c.is_alphanumeric() || c == '-' || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect();
-    if name.is_empty() { "skeleton".to_string() } else { name }
+    if name.is_empty() {
+        "skeleton".to_string()
+    } else {
+        name
+    }
 }

@@ -83,6 +83,9 @@ pub enum SpineExportError {
     Encode(#[from] crate::encode::EncodeError),
 }
 
+/// A clip's name and every frame's pose and deformers.
+type ClipFrames = (String, Vec<(Pose, Vec<BoneDeform>)>);
+
 /// One stroke as exported.
 struct Slot<'r> {
     index: usize,
@@ -100,7 +103,10 @@ struct Slot<'r> {
 ///
 /// # Errors
 /// A [`SpineExportError`].
-pub fn spine_files(renderers: &[ClipRenderer<'_>], options: &SpineOptions) -> Result<SpineFiles, SpineExportError> {
+pub fn spine_files(
+    renderers: &[ClipRenderer<'_>],
+    options: &SpineOptions,
+) -> Result<SpineFiles, SpineExportError> {
     let first = renderers.first().ok_or(SpineExportError::NoClips)?;
     let rig = first.rig();
     if renderers.iter().any(|r| !std::ptr::eq(r.rig(), rig)) {
@@ -117,10 +123,14 @@ pub fn spine_files(renderers: &[ClipRenderer<'_>], options: &SpineOptions) -> Re
 
     // Every frame of every clip: its pose and deformers (a looping clip's last key is the next
     // cycle's first frame, so the animation loops seamlessly).
-    let mut clips: Vec<(String, Vec<(Pose, Vec<BoneDeform>)>)> = Vec::new();
+    let mut clips: Vec<ClipFrames> = Vec::new();
     for r in renderers {
         let clip = rig.clip(r.clip());
-        let last = if clip.looping() { r.frames() } else { r.frames() - 1 };
+        let last = if clip.looping() {
+            r.frames()
+        } else {
+            r.frames() - 1
+        };
         let mut frames = Vec::with_capacity(last + 1);
         for f in 0..=last {
             let (pose, deformers, _) = r.deform(f)?;
@@ -152,22 +162,37 @@ pub fn spine_files(renderers: &[ClipRenderer<'_>], options: &SpineOptions) -> Re
             && clips.iter().all(|(_, frames)| {
                 frames.iter().all(|(_, d)| {
                     let d = &d[bones[0].index()];
-                    d.arc.bend() == 0.0 && d.blend.is_none() && d.span.is_none() && (d.pose.stretch - 1.0).abs() < RIGID
+                    d.arc.bend() == 0.0
+                        && d.blend.is_none()
+                        && d.span.is_none()
+                        && (d.pose.stretch - 1.0).abs() < RIGID
                 })
             });
         let mesh = (!rigid).then(|| {
             let chain = ChainMap::new(&layout, &bones, &starts);
-            let ink = if straight.style.ink.is_some() { straight.style.ink_width } else { 0.0 };
+            let ink = if straight.style.ink.is_some() {
+                straight.style.ink_width
+            } else {
+                0.0
+            };
             match straight.kind {
-                StrokeKind::Limb => Mesh::strip(&straight.centreline, straight.style.width, ink, &starts, &chain),
+                StrokeKind::Limb => {
+                    Mesh::strip(&straight.centreline, straight.style.width, ink, &starts, &chain)
+                }
                 StrokeKind::Shape | StrokeKind::Line => {
-                    let b = straight.bounds().unwrap_or(crate::geom::Bounds::point(Vec2::ZERO));
-                    let step = (0.5 * at / bones.len() as f32 / 8.0).max(1e-3).min(b.size().max_element().max(1e-3));
+                    let b = straight
+                        .bounds()
+                        .unwrap_or(crate::geom::Bounds::point(Vec2::ZERO));
+                    let step = (0.5 * at / bones.len() as f32 / 8.0)
+                        .max(1e-3)
+                        .min(b.size().max_element().max(1e-3));
                     Mesh::grid(b.min, b.max, step)
                 }
             }
         });
-        let bounds = straight.bounds().unwrap_or(crate::geom::Bounds::point(Vec2::ZERO));
+        let bounds = straight
+            .bounds()
+            .unwrap_or(crate::geom::Bounds::point(Vec2::ZERO));
         slots.push(Slot {
             index,
             name: stroke.name(),
@@ -187,7 +212,10 @@ pub fn spine_files(renderers: &[ClipRenderer<'_>], options: &SpineOptions) -> Re
     json.push('\n');
     Ok(SpineFiles {
         json,
-        atlas: atlas.text(&format!("{}.png", options.name), slots.iter().map(|s| (region_name(s.index), &s.cell))),
+        atlas: atlas.text(
+            &format!("{}.png", options.name),
+            slots.iter().map(|s| (region_name(s.index), &s.cell)),
+        ),
         png,
     })
 }
@@ -271,7 +299,7 @@ fn skeleton_json(
     setup: &Pose,
     setup_deformers: &[BoneDeform],
     slots: &[Slot<'_>],
-    clips: &[(String, Vec<(Pose, Vec<BoneDeform>)>)],
+    clips: &[ClipFrames],
     atlas: &Atlas,
     m: f32,
     _options: &SpineOptions,
@@ -295,7 +323,11 @@ fn skeleton_json(
             None => (me.start, me.angle),
             Some(q) => {
                 let parent = spine_pose(p, q);
-                let angle = if only_translation[b.index()] { me.angle } else { me.angle - parent.angle };
+                let angle = if only_translation[b.index()] {
+                    me.angle
+                } else {
+                    me.angle - parent.angle
+                };
                 (parent.to_local(me.start), angle)
             }
         }
@@ -389,16 +421,31 @@ fn skeleton_json(
             }
             let mut t = Map::new();
             if rotate.iter().any(|(_, r)| r.abs() > RIGID) {
-                t.insert("rotate".into(), rotate.into_iter().map(|(time, v)| json!({ "time": time, "value": round(v) })).collect());
+                t.insert(
+                    "rotate".into(),
+                    rotate
+                        .into_iter()
+                        .map(|(time, v)| json!({ "time": time, "value": round(v) }))
+                        .collect(),
+                );
             }
             if translate.iter().any(|(_, d)| d.abs().max_element() > RIGID) {
                 t.insert(
                     "translate".into(),
-                    translate.into_iter().map(|(time, d)| json!({ "time": time, "x": round(d.x), "y": round(d.y) })).collect(),
+                    translate
+                        .into_iter()
+                        .map(|(time, d)| json!({ "time": time, "x": round(d.x), "y": round(d.y) }))
+                        .collect(),
                 );
             }
             if scale.iter().any(|(_, s)| (s - 1.0).abs() > RIGID) {
-                t.insert("scale".into(), scale.into_iter().map(|(time, s)| json!({ "time": time, "x": round(s), "y": 1 })).collect());
+                t.insert(
+                    "scale".into(),
+                    scale
+                        .into_iter()
+                        .map(|(time, s)| json!({ "time": time, "x": round(s), "y": 1 }))
+                        .collect(),
+                );
             }
             if !t.is_empty() {
                 bone_timelines.insert(rig.bone(b).name().to_string(), Value::Object(t));
@@ -415,11 +462,18 @@ fn skeleton_json(
                 .map(|(i, (pose, deformers))| {
                     let bone = spine_pose(pose, s.bones[0]);
                     let now = mesh_world(mesh, deformers, s, m, bone);
-                    let offsets: Vec<Value> = now.iter().zip(rest).flat_map(|(v, r)| [round(v.x - r.x), round(v.y - r.y)]).collect();
+                    let offsets: Vec<Value> = now
+                        .iter()
+                        .zip(rest)
+                        .flat_map(|(v, r)| [round(v.x - r.x), round(v.y - r.y)])
+                        .collect();
                     json!({ "time": round(i as f32 / fps), "vertices": offsets })
                 })
                 .collect();
-            deforms.insert(s.name.to_string(), json!({ region_name(s.index): { "deform": keys } }));
+            deforms.insert(
+                s.name.to_string(),
+                json!({ region_name(s.index): { "deform": keys } }),
+            );
         }
         let mut anim = Map::new();
         anim.insert("bones".into(), Value::Object(bone_timelines));
@@ -448,7 +502,10 @@ fn mesh_world(mesh: &Mesh, deformers: &[BoneDeform], s: &Slot<'_>, m: f32, bone:
     let chain = ChainMap::new(deformers, &s.bones, &s.starts);
     let mut world = Vec::new();
     mesh.place_into(&chain, &mut world);
-    world.iter().map(|w| bone.to_local(Vec2::new(w.x, m * w.y))).collect()
+    world
+        .iter()
+        .map(|w| bone.to_local(Vec2::new(w.x, m * w.y)))
+        .collect()
 }
 
 /// An angle into `(-pi, pi]`.

@@ -97,9 +97,14 @@ const SAME_POSE: f64 = 1e-4;
 /// does not have, a frame rate out of range, a limb given by hand that is not one, or an
 /// inherit mode that cannot be posed exactly.
 pub fn import(skeleton: &SpineSkeleton, options: &SpineImportOptions) -> Result<SpineImported, SpineError> {
-    let fps = options.fps.unwrap_or(skeleton.fps.map_or(DEFAULT_FPS, |f| f as f32));
+    let fps = options
+        .fps
+        .unwrap_or(skeleton.fps.map_or(DEFAULT_FPS, |f| f as f32));
     if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
-        return Err(SpineError::at("--fps", format!("must be above 0 and at most 1000, found {fps}")));
+        return Err(SpineError::at(
+            "--fps",
+            format!("must be above 0 and at most 1000, found {fps}"),
+        ));
     }
     let mut ignored_constraints = Vec::new();
     if let Some(c) = skeleton.constraints.first() {
@@ -169,7 +174,14 @@ pub fn import(skeleton: &SpineSkeleton, options: &SpineImportOptions) -> Result<
         let mut per_frame: Vec<Joints> = Vec::with_capacity(frames as usize + 1);
         for i in 0..=frames {
             let time = (f64::from(i) / f64::from(fps)).min(anim.duration);
-            pose_into(skeleton, Some(At { animation: anim, time }), &mut world)?;
+            pose_into(
+                skeleton,
+                Some(At {
+                    animation: anim,
+                    time,
+                }),
+                &mut world,
+            )?;
             let j = Joints::of(skeleton, &world);
             for (m, a) in mean_axis.iter_mut().zip(&j.angle) {
                 *m += glam::DVec2::from_angle(*a);
@@ -183,11 +195,19 @@ pub fn import(skeleton: &SpineSkeleton, options: &SpineImportOptions) -> Result<
             name: anim.name.clone(),
             frames,
             looping,
-            bones: keys.into_iter().enumerate().filter(|(_, t)| !is_empty(t)).collect(),
+            bones: keys
+                .into_iter()
+                .enumerate()
+                .filter(|(_, t)| !is_empty(t))
+                .collect(),
         });
     }
     if animations.is_empty() {
-        mean_axis = joints0.angle.iter().map(|a| glam::DVec2::from_angle(*a)).collect();
+        mean_axis = joints0
+            .angle
+            .iter()
+            .map(|a| glam::DVec2::from_angle(*a))
+            .collect();
     }
 
     let limbs = if options.limbs.is_empty() {
@@ -246,18 +266,26 @@ fn chosen<'s>(skeleton: &'s SpineSkeleton, names: &[String]) -> Result<Vec<&'s S
     names
         .iter()
         .map(|name| {
-            skeleton.animations.iter().find(|a| a.name == *name).ok_or_else(|| {
-                let known: Vec<&str> = skeleton.animations.iter().map(|a| a.name.as_str()).collect();
-                let hint = crate::load::nearest(name, known.iter().copied())
-                    .map_or(String::new(), |n| format!(" (did you mean \"{n}\"?)"));
-                SpineError::at(
-                    "--animation",
-                    format!(
-                        "the file has no animation \"{name}\"{hint}; it has: {}",
-                        if known.is_empty() { "none".to_string() } else { known.join(", ") }
-                    ),
-                )
-            })
+            skeleton
+                .animations
+                .iter()
+                .find(|a| a.name == *name)
+                .ok_or_else(|| {
+                    let known: Vec<&str> = skeleton.animations.iter().map(|a| a.name.as_str()).collect();
+                    let hint = crate::load::nearest(name, known.iter().copied())
+                        .map_or(String::new(), |n| format!(" (did you mean \"{n}\"?)"));
+                    SpineError::at(
+                        "--animation",
+                        format!(
+                            "the file has no animation \"{name}\"{hint}; it has: {}",
+                            if known.is_empty() {
+                                "none".to_string()
+                            } else {
+                                known.join(", ")
+                            }
+                        ),
+                    )
+                })
         })
         .collect()
 }
@@ -341,10 +369,16 @@ fn clip_keys(skeleton: &SpineSkeleton, setup: &Joints, frames: &[Joints]) -> Vec
             if t.rotate.iter().all(|k| f64::from(k.value).abs() < SAME_POSE) {
                 t.rotate.clear();
             }
-            if t.translate.iter().all(|k| k.value.iter().all(|v| f64::from(*v).abs() < SAME_POSE)) {
+            if t.translate
+                .iter()
+                .all(|k| k.value.iter().all(|v| f64::from(*v).abs() < SAME_POSE))
+            {
                 t.translate.clear();
             }
-            if t.stretch.iter().all(|k| (f64::from(k.value) - 1.0).abs() < SAME_POSE) {
+            if t.stretch
+                .iter()
+                .all(|k| (f64::from(k.value) - 1.0).abs() < SAME_POSE)
+            {
                 t.stretch.clear();
             }
             t

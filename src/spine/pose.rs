@@ -46,7 +46,10 @@ impl World {
         let x2 = self.a * self.a + self.c * self.c;
         let y2 = self.b * self.b + self.d * self.d;
         let dot = self.a * self.b + self.c * self.d;
-        (det - 1.0).abs() < TOLERANCE && (x2 - 1.0).abs() < TOLERANCE && (y2 - 1.0).abs() < TOLERANCE && dot.abs() < TOLERANCE
+        (det - 1.0).abs() < TOLERANCE
+            && (x2 - 1.0).abs() < TOLERANCE
+            && (y2 - 1.0).abs() < TOLERANCE
+            && dot.abs() < TOLERANCE
     }
 }
 
@@ -63,7 +66,11 @@ pub struct At<'a> {
 ///
 /// # Errors
 /// A [`SpineError`] naming the bone whose inherit mode cannot be posed exactly there.
-pub fn pose_into(skeleton: &SpineSkeleton, at: Option<At<'_>>, out: &mut Vec<World>) -> Result<(), SpineError> {
+pub fn pose_into(
+    skeleton: &SpineSkeleton,
+    at: Option<At<'_>>,
+    out: &mut Vec<World>,
+) -> Result<(), SpineError> {
     out.clear();
     let mut animated = at.map_or(&[][..], |a| &a.animation.bones[..]).iter().peekable();
     for (k, bone) in skeleton.bones.iter().enumerate() {

@@ -29,8 +29,22 @@ const SECTIONS: &[&str] = &[
 /// A bone's fields (`transform` is `inherit`'s name before 4.2; `color`, `icon` and
 /// `visible` are nonessential).
 const BONE_FIELDS: &[&str] = &[
-    "name", "parent", "length", "x", "y", "rotation", "scaleX", "scaleY", "shearX", "shearY", "inherit",
-    "transform", "skin", "color", "icon", "visible",
+    "name",
+    "parent",
+    "length",
+    "x",
+    "y",
+    "rotation",
+    "scaleX",
+    "scaleY",
+    "shearX",
+    "shearY",
+    "inherit",
+    "transform",
+    "skin",
+    "color",
+    "icon",
+    "visible",
 ];
 
 /// The sections of an animation.
@@ -79,7 +93,10 @@ pub fn read_skeleton(text: &str) -> Result<SpineSkeleton, SpineError> {
     let root: Value = serde_json::from_str(text).map_err(|e| {
         SpineError::at(
             format!("line {} column {}", e.line(), e.column()),
-            format!("not JSON: {}", e.to_string().split(" at line ").next().unwrap_or_default()),
+            format!(
+                "not JSON: {}",
+                e.to_string().split(" at line ").next().unwrap_or_default()
+            ),
         )
     })?;
     let root = object(&root, "")?;
@@ -120,9 +137,8 @@ pub fn read_skeleton(text: &str) -> Result<SpineSkeleton, SpineError> {
         let all = object(v, "animations")?;
         // serde_json's map is sorted by name: the file's order, which makes the first the
         // default clip, is read again from the text.
-        let order: AnimationOrder = serde_json::from_str(text).map_err(|e| {
-            SpineError::at("animations", format!("{e}"))
-        })?;
+        let order: AnimationOrder =
+            serde_json::from_str(text).map_err(|e| SpineError::at("animations", format!("{e}")))?;
         for (name, _) in order.animations.0 {
             let v = &all.map[&name];
             let place = format!("animations.{name}");
@@ -202,7 +218,10 @@ fn read_bones(root: &Obj<'_>) -> Result<Vec<SpineBone>, SpineError> {
             return Err(bone.fault("name", "is empty"));
         }
         if let Some(first) = bones.iter().position(|b| b.name == name) {
-            return Err(bone.fault("name", format!("\"{name}\" is already the name of bones[{first}]")));
+            return Err(bone.fault(
+                "name",
+                format!("\"{name}\" is already the name of bones[{first}]"),
+            ));
         }
         let parent = match bone.get("parent") {
             None => None,
@@ -296,7 +315,18 @@ fn read_animation(name: &str, anim: &Obj<'_>, bones: &[SpineBone]) -> Result<Spi
         }
     }
     // Whatever else is keyed (the art, events, the draw order) counts toward the length.
-    for section in ["slots", "ik", "transform", "path", "physics", "attachments", "deform", "drawOrder", "draworder", "events"] {
+    for section in [
+        "slots",
+        "ik",
+        "transform",
+        "path",
+        "physics",
+        "attachments",
+        "deform",
+        "drawOrder",
+        "draworder",
+        "events",
+    ] {
         if let Some(v) = anim.get(section) {
             latest_time(v, &mut duration);
         }
@@ -338,7 +368,10 @@ fn read_bone_timelines(bone: &Obj<'_>) -> Result<BoneTimelines, SpineError> {
             known.push("inherit");
             return Err(SpineError::at(
                 place,
-                format!("unknown bone timeline type (expected one of {})", known.join(", ")),
+                format!(
+                    "unknown bone timeline type (expected one of {})",
+                    known.join(", ")
+                ),
             ));
         };
         let keys = read_keys(v, &place, channels)?;
@@ -440,8 +473,7 @@ fn read_curve(key: &Obj<'_>, values: &[(&str, ChannelKind)]) -> Result<Vec<Curve
             for (i, v) in numbers.iter().enumerate() {
                 c.push(finite(v, &format!("{}[{i}]", key.child("curve")))?);
             }
-            Ok(c
-                .chunks(4)
+            Ok(c.chunks(4)
                 .map(|h| Curve::Bezier {
                     cx1: h[0],
                     cy1: h[1],
@@ -518,7 +550,10 @@ fn finite(v: &Value, place: &str) -> Result<f64, SpineError> {
     match v.as_f64() {
         Some(x) if x.is_finite() && x.abs() <= f64::from(f32::MAX) => Ok(x),
         Some(x) => Err(SpineError::at(place, format!("{x} is out of range"))),
-        None => Err(SpineError::at(place, format!("expected a number, found {}", kind_of(v)))),
+        None => Err(SpineError::at(
+            place,
+            format!("expected a number, found {}", kind_of(v)),
+        )),
     }
 }
 

@@ -123,7 +123,12 @@ fn the_runtime_poses_every_bone_and_mesh_on_toonbends_geometry() {
                 .into_iter()
                 .fold(0.0, f32::max);
                 worst_bone = worst_bone.max(off);
-                assert!(off < 1e-3, "{} frame {f}: bone {} is off by {off}", clip.name(), rig.bones()[k].name());
+                assert!(
+                    off < 1e-3,
+                    "{} frame {f}: bone {} is off by {off}",
+                    clip.name(),
+                    rig.bones()[k].name()
+                );
             }
             // Meshes: every vertex of a limb's strip on the frame's bent outlines.
             let geometry: FrameGeometry = frame_geometry(&r, f).unwrap();
@@ -141,7 +146,11 @@ fn the_runtime_poses_every_bone_and_mesh_on_toonbends_geometry() {
                 for v in vertices.chunks(2) {
                     let d = distance_to_runs(Vec2::new(v[0], v[1]), outlines(g)) * px;
                     worst_px = worst_px.max(d);
-                    assert!(d <= 0.5, "{} frame {f}: a vertex of {name} is {d:.3} px off its outlines", clip.name());
+                    assert!(
+                        d <= 0.5,
+                        "{} frame {f}: a vertex of {name} is {d:.3} px off its outlines",
+                        clip.name()
+                    );
                 }
             }
         }
@@ -162,12 +171,23 @@ fn page(files: &SpineFiles) -> Pixmap {
         }
         data.push(p[3]);
     }
-    Pixmap::from_vec(data, tiny_skia::IntSize::from_wh(img.width(), img.height()).unwrap()).unwrap()
+    Pixmap::from_vec(
+        data,
+        tiny_skia::IntSize::from_wh(img.width(), img.height()).unwrap(),
+    )
+    .unwrap()
 }
 
 /// The runtime's draw list of `skeleton` rasterized with the atlas page, through `to_canvas`,
 /// supersampled `ss` times and box-filtered down (no seams between triangles).
-fn draw(skeleton: &Skeleton, atlas: &Atlas, page: &Pixmap, to_canvas: Transform, background: tiny_skia::Color, ss: u32) -> Pixmap {
+fn draw(
+    skeleton: &Skeleton,
+    atlas: &Atlas,
+    page: &Pixmap,
+    to_canvas: Transform,
+    background: tiny_skia::Color,
+    ss: u32,
+) -> Pixmap {
     let list = spine2d::build_draw_list_with_atlas(skeleton, atlas);
     let (w, h) = (512 * ss, 512 * ss);
     let mut big = Pixmap::new(w, h).unwrap();
@@ -229,7 +249,7 @@ fn draw(skeleton: &Skeleton, atlas: &Atlas, page: &Pixmap, to_canvas: Transform,
     }
     // Box filter down to 512x512.
     let mut out = Pixmap::new(512, 512).unwrap();
-    let n = (ss * ss) as u32;
+    let n = ss * ss;
     for y in 0..512 {
         for x in 0..512 {
             let mut sum = [0u32; 4];
@@ -280,20 +300,33 @@ fn import_spine_of_the_export_poses_like_the_walker() {
     let rig = walker();
     let files = export(&rig);
     let skeleton = toonbend::spine::read_skeleton(&files.json).unwrap();
-    let imported = toonbend::spine::import(&skeleton, &toonbend::spine::SpineImportOptions::default()).unwrap();
+    let imported =
+        toonbend::spine::import(&skeleton, &toonbend::spine::SpineImportOptions::default()).unwrap();
     let back = Rig::from_json(&imported.to_json()).unwrap();
     assert_eq!(back.bones().len(), rig.bones().len());
     let mut worst = 0.0f32;
     for clip in rig.clips() {
-        let (a, b) = (rig.clip_id(clip.name()).unwrap(), back.clip_id(clip.name()).unwrap());
+        let (a, b) = (
+            rig.clip_id(clip.name()).unwrap(),
+            back.clip_id(clip.name()).unwrap(),
+        );
         assert_eq!(back.clip(b).looping(), clip.looping(), "{}", clip.name());
-        let last = if clip.looping() { clip.frames() } else { clip.frames() - 1 };
+        let last = if clip.looping() {
+            clip.frames()
+        } else {
+            clip.frames() - 1
+        };
         for f in 0..=last {
             let (p, q) = (sample(&rig, Some(a), f as f32), sample(&back, Some(b), f as f32));
             for (k, (x, y)) in p.bones.iter().zip(&q.bones).enumerate() {
                 let off = x.start.distance(y.start).max(x.end.distance(y.end));
                 worst = worst.max(off);
-                assert!(off < 1e-3, "{} frame {f}: {} is {off} off", clip.name(), rig.bones()[k].name());
+                assert!(
+                    off < 1e-3,
+                    "{} frame {f}: {} is {off} off",
+                    clip.name(),
+                    rig.bones()[k].name()
+                );
             }
         }
     }

@@ -27,7 +27,15 @@ fn the_imported_rig_puts_every_joint_where_spine_does() {
             let frames = rig.clip(clip).frames();
             for f in 0..=frames {
                 let time = (f64::from(f) / f64::from(rig.fps())).min(anim.duration);
-                pose_into(&skeleton, Some(At { animation: anim, time }), &mut world).unwrap();
+                pose_into(
+                    &skeleton,
+                    Some(At {
+                        animation: anim,
+                        time,
+                    }),
+                    &mut world,
+                )
+                .unwrap();
                 let pose = sample(&rig, Some(clip), f as f32);
                 for (k, (w, p)) in world.iter().zip(&pose.bones).enumerate() {
                     let start = DVec2::new(w.x, w.y);
@@ -38,7 +46,12 @@ fn the_imported_rig_puts_every_joint_where_spine_does() {
                         off = off.max(tip.distance(p.end.as_dvec2()));
                     }
                     worst = worst.max(off);
-                    assert!(off < 1e-3, "{file} {} frame {f}: {} off by {off}", anim.name, skeleton.bones[k].name);
+                    assert!(
+                        off < 1e-3,
+                        "{file} {} frame {f}: {} off by {off}",
+                        anim.name,
+                        skeleton.bones[k].name
+                    );
                 }
             }
         }
@@ -52,15 +65,40 @@ fn curves_steps_and_shear_pose_as_the_format_says() {
     let wave = &skeleton.animations[0];
     let mut w = Vec::new();
     // Stepped: the upper arm holds 0 until 0.25 s.
-    pose_into(&skeleton, Some(At { animation: wave, time: 0.2 }), &mut w).unwrap();
+    pose_into(
+        &skeleton,
+        Some(At {
+            animation: wave,
+            time: 0.2,
+        }),
+        &mut w,
+    )
+    .unwrap();
     let upper = w[2].c.atan2(w[2].a).to_degrees();
     assert!((upper - -80.0).abs() < 1e-9, "{upper}");
     // The forearm's Bezier: an ease-in from 0 to 70 over 0.5 s, slower than the line at 0.1 s.
-    let fore = |w: &[toonbend::spine::World]| (w[3].c.atan2(w[3].a) - w[2].c.atan2(w[2].a)).to_degrees() - 10.0;
-    pose_into(&skeleton, Some(At { animation: wave, time: 0.1 }), &mut w).unwrap();
+    let fore =
+        |w: &[toonbend::spine::World]| (w[3].c.atan2(w[3].a) - w[2].c.atan2(w[2].a)).to_degrees() - 10.0;
+    pose_into(
+        &skeleton,
+        Some(At {
+            animation: wave,
+            time: 0.1,
+        }),
+        &mut w,
+    )
+    .unwrap();
     let eased = fore(&w);
     assert!(eased > 0.0 && eased < 14.0, "{eased}");
-    pose_into(&skeleton, Some(At { animation: wave, time: 0.5 }), &mut w).unwrap();
+    pose_into(
+        &skeleton,
+        Some(At {
+            animation: wave,
+            time: 0.5,
+        }),
+        &mut w,
+    )
+    .unwrap();
     assert!((fore(&w) - 70.0).abs() < 1e-6);
     // The walker: its foot takes only its shin's translation, so its world angle is its own.
     let walker = read_skeleton(&fixture("walker_bezier.json")).unwrap();
@@ -92,13 +130,19 @@ fn constraints_are_refused_by_name_unless_ignored() {
     let skeleton = read_skeleton(&fixture("ik_arm.json")).unwrap();
     let refused = import(&skeleton, &SpineImportOptions::default()).unwrap_err();
     assert_eq!(refused.place, "ik[0]");
-    assert!(refused.message.contains("\"reach\" is an IK constraint"), "{refused}");
+    assert!(
+        refused.message.contains("\"reach\" is an IK constraint"),
+        "{refused}"
+    );
     let options = SpineImportOptions {
         constraints: Constraints::Ignore,
         ..SpineImportOptions::default()
     };
     let imported = import(&skeleton, &options).unwrap();
-    assert_eq!(imported.report.ignored_constraints, vec!["ik[0] \"reach\"".to_string()]);
+    assert_eq!(
+        imported.report.ignored_constraints,
+        vec!["ik[0] \"reach\"".to_string()]
+    );
 }
 
 #[test]
@@ -122,5 +166,10 @@ fn limbs_given_by_hand_and_animations_asked_for() {
         limbs: vec!["arm:upper_arm_r,hand_r".parse().unwrap()],
         ..SpineImportOptions::default()
     };
-    assert!(import(&skeleton, &bad_limb).unwrap_err().to_string().contains("is not a child"));
+    assert!(
+        import(&skeleton, &bad_limb)
+            .unwrap_err()
+            .to_string()
+            .contains("is not a child")
+    );
 }

@@ -70,9 +70,15 @@ pub(super) struct Atlas {
 impl Atlas {
     /// Places every cell on one page, tallest first, in shelves about as wide as the page is
     /// tall.
-    pub(super) fn pack<'c>(cells: impl Iterator<Item = &'c mut Cell>, texels: f32) -> Result<Atlas, SpineExportError> {
+    pub(super) fn pack<'c>(
+        cells: impl Iterator<Item = &'c mut Cell>,
+        texels: f32,
+    ) -> Result<Atlas, SpineExportError> {
         let mut cells: Vec<&mut Cell> = cells.collect();
-        let area: u64 = cells.iter().map(|c| u64::from(c.width + PAD) * u64::from(c.height + PAD)).sum();
+        let area: u64 = cells
+            .iter()
+            .map(|c| u64::from(c.width + PAD) * u64::from(c.height + PAD))
+            .sum();
         let widest = cells.iter().map(|c| c.width + PAD).max().unwrap_or(1);
         let side = ((area as f64).sqrt() * 1.1).ceil() as u32;
         let width = side.max(widest).next_power_of_two();
@@ -97,7 +103,11 @@ impl Atlas {
                 most: MAX_PAGE,
             });
         }
-        Ok(Atlas { width, height, texels })
+        Ok(Atlas {
+            width,
+            height,
+            texels,
+        })
     }
 
     /// Where a point of a cell's art (Spine axes, y up) is in its region, as a fraction of
@@ -111,7 +121,11 @@ impl Atlas {
     }
 
     /// The page: every stroke drawn straight in its cell, once, with its ink.
-    pub(super) fn paint<'s>(&self, strokes: impl Iterator<Item = (&'s DeformedStroke, &'s Cell)>, m: f32) -> Pixmap {
+    pub(super) fn paint<'s>(
+        &self,
+        strokes: impl Iterator<Item = (&'s DeformedStroke, &'s Cell)>,
+        m: f32,
+    ) -> Pixmap {
         let mut page = Pixmap::new(self.width, self.height).expect("a page within MAX_PAGE");
         {
             let mut target = page.as_mut();
@@ -138,9 +152,15 @@ impl Atlas {
 
     /// The `.atlas` text: the page, then each region's name and bounds.
     pub(super) fn text<'c>(&self, page: &str, regions: impl Iterator<Item = (String, &'c Cell)>) -> String {
-        let mut s = format!("{page}\nsize: {},{}\nfilter: Linear,Linear\n", self.width, self.height);
+        let mut s = format!(
+            "{page}\nsize: {},{}\nfilter: Linear,Linear\n",
+            self.width, self.height
+        );
         for (name, c) in regions {
-            s.push_str(&format!("{name}\nbounds: {},{},{},{}\n", c.x, c.y, c.width, c.height));
+            s.push_str(&format!(
+                "{name}\nbounds: {},{},{},{}\n",
+                c.x, c.y, c.width, c.height
+            ));
         }
         s
     }

@@ -103,8 +103,7 @@ impl Mesh {
                 let n = (len / step).ceil().max(1.0) as usize;
                 cuts.extend((1..n).map(|j| j as f32 / n as f32));
                 if (b.x - a.x).abs() > 0.0 {
-                    for k in 1..starts.len() {
-                        let x = starts[k];
+                    for &x in &starts[1..] {
                         let t = (x - a.x) / (b.x - a.x);
                         if t > 1e-4 && t < 1.0 - 1e-4 {
                             cuts.push(t);
@@ -127,11 +126,27 @@ impl Mesh {
             }
             let last = points.len() - 1;
             for (i, &(p, s, join)) in points.iter().enumerate() {
-                let t_in = if i > 0 { (p - points[i - 1].0).normalize_or_zero() } else { Vec2::ZERO };
-                let t_out = if i < last { (points[i + 1].0 - p).normalize_or_zero() } else { t_in };
+                let t_in = if i > 0 {
+                    (p - points[i - 1].0).normalize_or_zero()
+                } else {
+                    Vec2::ZERO
+                };
+                let t_out = if i < last {
+                    (points[i + 1].0 - p).normalize_or_zero()
+                } else {
+                    t_in
+                };
                 let t_in = if i == 0 { t_out } else { t_in };
-                let k_in = if i > 0 { chain.piece_of(0.5 * (p.x + points[i - 1].0.x)) } else { chain.piece_of(p.x) };
-                let k_out = if i < last { chain.piece_of(0.5 * (p.x + points[i + 1].0.x)) } else { k_in };
+                let k_in = if i > 0 {
+                    chain.piece_of(0.5 * (p.x + points[i - 1].0.x))
+                } else {
+                    chain.piece_of(p.x)
+                };
+                let k_out = if i < last {
+                    chain.piece_of(0.5 * (p.x + points[i + 1].0.x))
+                } else {
+                    k_in
+                };
                 let f = if total > 0.0 { s / total } else { 0.0 };
                 let kind = match i {
                     0 => StationKind::Start,
@@ -178,7 +193,10 @@ impl Mesh {
                         self.triangles.push([f, l0 + j, l0 + j + 1]);
                         self.triangles.push([f, r0 + j, r0 + j + 1]);
                     }
-                    ([l0, f, r0], [l0 + JOIN_SEGMENTS as u32, f, r0 + JOIN_SEGMENTS as u32])
+                    (
+                        [l0, f, r0],
+                        [l0 + JOIN_SEGMENTS as u32, f, r0 + JOIN_SEGMENTS as u32],
+                    )
                 }
                 StationKind::Start | StationKind::End => {
                     let c0 = f + 1;
@@ -197,7 +215,8 @@ impl Mesh {
         }
         for w in edges.windows(2) {
             let ([la, ca, ra], [lb, cb, rb]) = (w[0].1, w[1].0);
-            self.triangles.extend([[la, ca, cb], [la, cb, lb], [ca, ra, rb], [ca, rb, cb]]);
+            self.triangles
+                .extend([[la, ca, cb], [la, cb, lb], [ca, ra, rb], [ca, rb, cb]]);
         }
         for st in stations.iter() {
             self.place_straight(st);
@@ -327,7 +346,9 @@ fn inner_corners(stations: &[Station], join: usize, out: &mut [Vec2]) {
         if out[first] == out[first + JOIN_SEGMENTS] || middle.distance(c) <= st.half * (1.0 + 1e-4) {
             continue;
         }
-        let crossing = back.windows(2).find_map(|a| ahead.windows(2).find_map(|b| cross(a[0], a[1], b[0], b[1])));
+        let crossing = back
+            .windows(2)
+            .find_map(|a| ahead.windows(2).find_map(|b| cross(a[0], a[1], b[0], b[1])));
         // Edges that never cross (too short to): the miter.
         let p = crossing.unwrap_or(middle);
         for v in &mut out[first..=first + JOIN_SEGMENTS] {
@@ -362,7 +383,11 @@ fn place(out: &mut [Vec2], st: &Station, c: Vec2, c_out: Vec2, n_in: Vec2, n_out
         }
         StationKind::Start | StationKind::End => {
             out[f] = c;
-            let from = if st.kind == StationKind::Start { n_in } else { -n_in };
+            let from = if st.kind == StationKind::Start {
+                n_in
+            } else {
+                -n_in
+            };
             for j in 0..=CAP_SEGMENTS {
                 let a = std::f32::consts::PI * j as f32 / CAP_SEGMENTS as f32;
                 out[f + 1 + j] = c + Vec2::from_angle(a).rotate(from) * h;
