@@ -13,7 +13,10 @@
 //! does not.
 
 mod atlas;
+mod error;
 mod mesh;
+
+pub use error::SpineExportError;
 
 use glam::Vec2;
 use serde_json::{Map, Value, json};
@@ -23,7 +26,7 @@ use self::mesh::Mesh;
 use crate::anim::{BonePose, Pose};
 use crate::bend::BoneArc;
 use crate::geom::{ChainMap, DeformedStroke, PreparedRig};
-use crate::render::{ClipRenderer, RenderError};
+use crate::render::ClipRenderer;
 use crate::rig2d::{BoneId, Rig, StrokeKind, YAxis};
 use crate::solve::BoneDeform;
 
@@ -53,34 +56,6 @@ pub struct SpineOptions {
     /// Atlas pixels per rig unit. Default: twice the pixels per unit of the first clip's
     /// frames, so the art stays sharp at the size they are drawn at.
     pub texels_per_unit: Option<f32>,
-}
-
-/// Why an export failed.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum SpineExportError {
-    /// No clip to export.
-    #[error("no clip to export")]
-    NoClips,
-    /// The clips are of different rigs.
-    #[error("every clip exported must be of one rig")]
-    TwoRigs,
-    /// The atlas page would be too large.
-    #[error("the atlas page would be {width}x{height} pixels, above {most}; lower the texels per unit")]
-    PageTooLarge {
-        /// Its width.
-        width: u32,
-        /// Its height.
-        height: u32,
-        /// The most either may be.
-        most: u32,
-    },
-    /// A frame could not be solved.
-    #[error(transparent)]
-    Render(#[from] RenderError),
-    /// The page could not be encoded.
-    #[error(transparent)]
-    Encode(#[from] crate::encode::EncodeError),
 }
 
 /// A clip's name and every frame's pose and deformers.

@@ -315,18 +315,7 @@ fn read_animation(name: &str, anim: &Obj<'_>, bones: &[SpineBone]) -> Result<Spi
         }
     }
     // Whatever else is keyed (the art, events, the draw order) counts toward the length.
-    for section in [
-        "slots",
-        "ik",
-        "transform",
-        "path",
-        "physics",
-        "attachments",
-        "deform",
-        "drawOrder",
-        "draworder",
-        "events",
-    ] {
+    for &section in ANIMATION_SECTIONS {
         if let Some(v) = anim.get(section) {
             latest_time(v, &mut duration);
         }

@@ -5,7 +5,7 @@
 use glam::Vec2;
 use tiny_skia::{Pixmap, Transform};
 
-use super::SpineExportError;
+use super::error::SpineExportError;
 use crate::geom::{Bounds, DeformedStroke};
 use crate::render::{Painter, PixmapPainter, paint_strokes};
 
