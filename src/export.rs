@@ -38,9 +38,11 @@
 //! ```
 
 mod json;
+mod lottie;
 mod svg;
 
 pub use json::{
     BoneGeometry, Canvas, FrameGeometry, GEOMETRY_FORMAT, GeometryFile, Run, StrokeGeometry, frame_geometry,
 };
+pub use lottie::{LottieOptions, compare_lottie_json, dotlottie, lottie_json};
 pub use svg::{SvgPainter, frame_svg, write_art_svg};

@@ -1,5 +1,5 @@
 //! `export`: a clip's bent frames as SVG documents or JSON geometry, framed as `render` frames
-//! them.
+//! them, or as one Lottie animation (JSON, or a dotLottie archive).
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -7,16 +7,20 @@ use rayon::prelude::*;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-use toonbend::export::{GeometryFile, frame_geometry, frame_svg};
+use toonbend::export::{
+    GeometryFile, LottieOptions, compare_lottie_json, dotlottie, frame_geometry, frame_svg, lottie_json,
+};
+use toonbend::render::ClipRenderer;
+use toonbend::{ClipId, Rig};
 
 use super::common::{bad_input, choose_clip, load_rig};
-use super::output::{FrameRange, atomic_write, check_out_dir, check_output, create_out_dir};
+use super::output::{FrameRange, atomic_write, check_out_dir, check_output, create_out_dir, write_file};
 use super::render::{LookArgs, frame_file, frame_range, renderer};
 
 /// The name of the one file `--single-file` writes.
 const SINGLE_FILE: &str = "frames.json";
 
-/// `toonbend export RIG --format svg|json --out DIR`.
+/// `toonbend export RIG --format svg|json --out DIR`, or `--format lottie -o FILE.json|.lottie`.
 #[derive(Debug, clap::Args)]
 pub struct ExportArgs {
     /// The rig file (or `builtin:walker`).
@@ -25,20 +29,27 @@ pub struct ExportArgs {
     #[arg(long)]
     clip: Option<String>,
     /// `svg`: DIR/frame_0000.svg, ... drawing what the PNG frames show; `json`:
-    /// DIR/frame_0000.json, ... with each stroke's bent outline as polygons (docs/export.md).
+    /// DIR/frame_0000.json, ... with each stroke's bent outline as polygons; `lottie`: one
+    /// animation, FILE.json (Lottie) or FILE.lottie (dotLottie) (docs/export.md).
     #[arg(long, value_name = "FORMAT")]
     format: ExportFormat,
-    /// The directory for the files (created if absent).
-    #[arg(long, value_name = "DIR")]
+    /// The directory for the files (created if absent); for `lottie`, the file.
+    #[arg(long, short, value_name = "DIR|FILE")]
     out: PathBuf,
     #[command(flatten)]
     look: LookArgs,
     /// Only these frames, `A..B` inclusive; the files are the same as in a full export.
     #[arg(long, value_name = "A..B", value_parser = super::output::parse_frame_range)]
     frames: Option<FrameRange>,
+    /// Play a looping clip N times: frames 0 to N x its length - 1, the later cycles
+    /// travelling on.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    cycles: u32,
     /// JSON only: every frame in one file, DIR/frames.json.
     #[arg(long)]
     single_file: bool,
+    #[command(flatten)]
+    lottie: LottieArgs,
     /// Write into a directory that is not empty, replacing files of the same name.
     #[arg(long)]
     force: bool,
@@ -47,18 +58,56 @@ pub struct ExportArgs {
     quiet: bool,
 }
 
+/// What only `--format lottie` takes.
+#[derive(Debug, clap::Args)]
+struct LottieArgs {
+    /// Lottie: the largest distance in pixels between a fitted cubic and the bent curve.
+    #[arg(long, value_name = "PX", default_value_t = 0.25)]
+    tolerance: f32,
+    /// Lottie: hold each frame until the next (exact frames) instead of linear keys.
+    #[arg(long)]
+    hold_keys: bool,
+    /// Lottie: the character alone, without the background, ground and shadows layers.
+    #[arg(long)]
+    no_stage: bool,
+    /// Lottie: the straight and the bent clip side by side in one composition (Figure 3).
+    #[arg(long)]
+    compare: bool,
+}
+
+impl LottieArgs {
+    /// The flags given, by name, for a format that does not take them.
+    fn given(&self) -> Option<&'static str> {
+        [
+            (self.tolerance != 0.25, "--tolerance"),
+            (self.hold_keys, "--hold-keys"),
+            (self.no_stage, "--no-stage"),
+            (self.compare, "--compare"),
+        ]
+        .into_iter()
+        .find_map(|(on, name)| on.then_some(name))
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 enum ExportFormat {
     Svg,
     Json,
+    Lottie,
 }
 
 pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
     // Every check comes before the first byte is written.
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
-    let frames = rig.clip(clip).frames() as usize;
-    let range = frame_range(&rig, clip, a.frames)?;
+    let range = frame_range(&rig, clip, a.cycles, a.frames)?;
+    let frames = range_end(&rig, clip, a.cycles);
+    if a.format == ExportFormat::Lottie {
+        return export_lottie(a, &rig, clip, range);
+    }
+    if let Some(flag) = a.lottie.given() {
+        return Err(bad_input(format!("{flag}: only with --format lottie")));
+    }
     if a.single_file && a.format != ExportFormat::Json {
         return Err(bad_input(
             "--single-file: only with --format json (SVG is one document per frame)",
@@ -83,6 +132,7 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
     let ext = match a.format {
         ExportFormat::Svg => "svg",
         ExportFormat::Json => "json",
+        ExportFormat::Lottie => unreachable!("a Lottie export is one file, written above"),
     };
     if a.single_file {
         let mut file = GeometryFile::new(&renderer);
@@ -108,6 +158,7 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
                             .push(frame_geometry(&renderer, t).context("exporting")?);
                         serde_json::to_vec(&file).context("encoding JSON")?
                     }
+                    ExportFormat::Lottie => unreachable!("a Lottie export is one file"),
                 };
                 atomic_write(&a.out.join(frame_file(t, frames, ext)), &bytes)?;
                 bar.inc(1);
@@ -116,6 +167,76 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
     }
     bar.finish_and_clear();
     Ok(())
+}
+
+/// Frames in the clip played `cycles` times (checked by `frame_range` already).
+fn range_end(rig: &Rig, clip: ClipId, cycles: u32) -> usize {
+    rig.clip(clip).frames() as usize * cycles as usize
+}
+
+/// `--format lottie`: one file, written whole or not at all.
+fn export_lottie(a: &ExportArgs, rig: &Rig, clip: ClipId, range: FrameRange) -> anyhow::Result<()> {
+    let ext = a.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let zipped = match ext.as_deref() {
+        Some("json") => false,
+        Some("lottie") => true,
+        _ => {
+            return Err(bad_input(format!(
+                "{}: expected a file name ending in .json (Lottie) or .lottie (dotLottie)",
+                a.out.display()
+            )));
+        }
+    };
+    if a.single_file {
+        return Err(bad_input(
+            "--single-file: only with --format json (a Lottie animation is one file)",
+        ));
+    }
+    let options = a.look.options()?;
+    if a.lottie.compare && options.straight {
+        return Err(bad_input(
+            "--compare draws the clip straight beside it bent: leave out --straight",
+        ));
+    }
+    let lottie = LottieOptions {
+        tolerance_px: a.lottie.tolerance,
+        hold_keys: a.lottie.hold_keys,
+        stage: !a.lottie.no_stage,
+    };
+    if !(lottie.tolerance_px.is_finite() && (0.01..=10.0).contains(&lottie.tolerance_px)) {
+        return Err(bad_input(format!(
+            "--tolerance {}: expected a distance in pixels from 0.01 to 10",
+            a.lottie.tolerance
+        )));
+    }
+    let settings = a.look.settings()?;
+    check_output(&a.out, a.force)?;
+    let bent = renderer(rig, &a.rig, a.clip.as_deref(), &a.look)?;
+    let frames = range.first..range.last + 1;
+    let json = if a.lottie.compare {
+        let straight_options = toonbend::SolveOptions {
+            straight: true,
+            ..options
+        };
+        let straight = ClipRenderer::new(rig, clip, &straight_options, &settings)
+            .map_err(|e| bad_input(format!("{}: {e}", a.rig.display())))?;
+        compare_lottie_json(&straight, &bent, frames, &lottie)
+    } else {
+        lottie_json(&bent, frames, &lottie)
+    }
+    .context("exporting")?;
+    let bytes = if zipped {
+        let id: String = rig
+            .clip(clip)
+            .name()
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() || c == '-' { c } else { '_' })
+            .collect();
+        dotlottie(&id, json.as_bytes())
+    } else {
+        json.into_bytes()
+    };
+    write_file(&a.out, &bytes, a.force)
 }
 
 fn progress(quiet: bool, count: u64) -> ProgressBar {

@@ -188,16 +188,27 @@ pub(super) fn frame_file(frame: usize, frames: usize, ext: &str) -> String {
     format!("frame_{frame:0digits$}.{ext}")
 }
 
-/// The frames `--frames` asks for (all by default), checked against the clip.
-pub(super) fn frame_range(rig: &Rig, clip: ClipId, asked: Option<FrameRange>) -> anyhow::Result<FrameRange> {
-    let frames = rig.clip(clip).frames() as usize;
+/// The frames `--frames` asks for (all by default), checked against the clip played `cycles`
+/// times.
+pub(super) fn frame_range(
+    rig: &Rig,
+    clip: ClipId,
+    cycles: u32,
+    asked: Option<FrameRange>,
+) -> anyhow::Result<FrameRange> {
+    let frames = frames_to_draw(rig, clip, cycles)?;
     let range = asked.unwrap_or(FrameRange {
         first: 0,
         last: frames - 1,
     });
     if range.last >= frames {
+        let cycles = if cycles > 1 {
+            format!(" played {cycles} times")
+        } else {
+            String::new()
+        };
         return Err(bad_input(format!(
-            "--frames {}..{}: the clip \"{}\" has frames 0 to {}",
+            "--frames {}..{}: the clip \"{}\"{cycles} has frames 0 to {}",
             range.first,
             range.last,
             rig.clip(clip).name(),
@@ -277,24 +288,7 @@ pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
     // Every check comes before the first byte is written.
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
     let frames = frames_to_draw(&rig, clip, a.cycles)?;
-    let range = a.frames.unwrap_or(FrameRange {
-        first: 0,
-        last: frames - 1,
-    });
-    if range.last >= frames {
-        let cycles = if a.cycles > 1 {
-            format!(" played {} times", a.cycles)
-        } else {
-            String::new()
-        };
-        return Err(bad_input(format!(
-            "--frames {}..{}: the clip \"{}\"{cycles} has frames 0 to {}",
-            range.first,
-            range.last,
-            rig.clip(clip).name(),
-            frames - 1
-        )));
-    }
+    let range = frame_range(&rig, clip, a.cycles, a.frames)?;
     a.look.options()?;
     a.look.settings()?;
     if let Some(out) = &a.out {
