@@ -228,6 +228,19 @@ impl Jobs<'_> {
         self.write_png(path, &sheet)
     }
 
+    /// The bent clip as a Lottie animation at 512x512, one cycle.
+    fn lottie(&self, path: &Path) -> anyhow::Result<()> {
+        let settings = toonbend::render::RenderSettings::default();
+        let renderer = toonbend::render::ClipRenderer::new(self.rig, self.clip, &self.options, &settings)
+            .map_err(|e| anyhow::Error::new(e).context("the Lottie walk"))?;
+        let frames = 0..renderer.frames();
+        let json = toonbend::export::lottie_json(&renderer, frames, &toonbend::export::LottieOptions::default())
+            .map_err(|e| anyhow::Error::new(e).context("the Lottie walk"))?;
+        write_file(path, json.as_bytes(), self.force)?;
+        println!("wrote {}", path.display());
+        Ok(())
+    }
+
     fn write_png(&self, path: &Path, pixmap: &tiny_skia::Pixmap) -> anyhow::Result<()> {
         let png = figure::encode_png(pixmap).map_err(|e| figure_error(e, &path.display().to_string()))?;
         write_file(path, &png, self.force)?;
@@ -248,12 +261,13 @@ fn liveliest_frame(rig: &Rig, clip: ClipId) -> usize {
 }
 
 /// The files `demo` writes.
-const DEMO_FILES: [&str; 5] = [
+const DEMO_FILES: [&str; 6] = [
     "walk_compare.png",
     "walk_compare.gif",
     "run_compare.png",
     "bend_curves.png",
     "bmax_sweep.png",
+    "walk_bent.lottie.json",
 ];
 
 pub fn demo(a: &DemoArgs) -> anyhow::Result<()> {
@@ -293,5 +307,5 @@ pub fn demo(a: &DemoArgs) -> anyhow::Result<()> {
     println!("wrote {}", path(DEMO_FILES[3]).display());
     let frame = liveliest_frame(&rig, walk);
     jobs(walk).sweep(&path(DEMO_FILES[4]), frame, &[0.0, 30.0, 60.0, 120.0], None)?;
-    Ok(())
+    jobs(walk).lottie(&path(DEMO_FILES[5]))
 }

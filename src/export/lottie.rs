@@ -216,6 +216,7 @@ fn cell_layers(
         tolerance: options.tolerance_px / scale,
         // Rounding within 0.0125 px.
         decimals: (40.0 * scale).log10().ceil().clamp(0.0, 7.0) as i32,
+        bone_names: rig.bones().iter().map(|b| b.name().to_string()).collect(),
     };
     let n = records.len();
     let place = |f: &record::FrameRecord| {
@@ -233,7 +234,12 @@ fn cell_layers(
         doc::fixed(J::from(100)),
         true,
     );
-    let mut layers = vec![doc::shape_layer("character", 1, n, ks, character.shapes())];
+    // A null layer places world units on the canvas; the character's layers hang from it.
+    let mut layers = vec![obj! {
+        "ty": 3, "nm": "character", "ind": 1, "ip": 0, "op": n, "st": 0, "sr": 1,
+        "ddd": 0, "ao": 0, "bm": 0, "ks": ks
+    }];
+    layers.extend(character.layers(2, 1));
     if options.stage {
         let size = size(renderer);
         if let Some(shadows) = stage::shadows(&records, keys, layers.len() + 1) {

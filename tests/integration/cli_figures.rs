@@ -25,16 +25,17 @@ fn gif_frames(path: &Path) -> usize {
     n
 }
 
-const DEMO_FILES: [&str; 5] = [
+const DEMO_FILES: [&str; 6] = [
     "walk_compare.png",
     "walk_compare.gif",
     "run_compare.png",
     "bend_curves.png",
     "bmax_sweep.png",
+    "walk_bent.lottie.json",
 ];
 
 #[test]
-fn demo_writes_the_five_figures_and_will_not_overwrite_them() {
+fn demo_writes_the_figures_and_the_lottie_walk_and_will_not_overwrite_them() {
     let dir = scratch("demo").join("out");
     let out = dir.display().to_string();
     let first = toonbend(&["demo", "--out", &out]);
@@ -58,6 +59,13 @@ fn demo_writes_the_five_figures_and_will_not_overwrite_them() {
         gif_frames(&dir.join("walk_compare.gif")),
         walk_frames,
         "one GIF frame per clip frame"
+    );
+    let lottie: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("walk_bent.lottie.json")).unwrap()).unwrap();
+    assert_eq!(
+        (lottie["w"].as_u64(), lottie["op"].as_u64()),
+        (Some(512), Some(walk_frames as u64)),
+        "the bent walk, one cycle at 512x512"
     );
 
     let before = std::fs::read(dir.join("bend_curves.png")).unwrap();

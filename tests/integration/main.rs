@@ -40,6 +40,10 @@ mod hyper_blend;
 #[cfg(feature = "render")]
 mod joints;
 mod line_of_action;
+#[cfg(feature = "render")]
+mod lottie;
+#[cfg(feature = "cli")]
+mod lottie_cli;
 mod properties;
 mod realtime;
 mod regressions;

@@ -27,6 +27,8 @@ pub(super) struct Frames<'a> {
     pub tolerance: f32,
     /// Decimals of world coordinates.
     pub decimals: i32,
+    /// The rig's bones' names, by bone.
+    pub bone_names: Vec<String>,
 }
 
 /// Where a painted item goes in the painting order, the same on every frame: its stroke's
@@ -68,8 +70,9 @@ enum Geometry {
 }
 
 impl Frames<'_> {
-    /// The character layer's shape items, top first.
-    pub fn shapes(&self) -> Vec<J> {
+    /// The character's shape layers, top first, numbered from `first_ind` and parented to
+    /// the layer `parent` (which places world units on the canvas).
+    pub fn layers(&self, first_ind: usize, parent: usize) -> Vec<J> {
         // Every slot and, per frame, its item.
         let mut slots: BTreeMap<Slot, Vec<Option<&Item>>> = BTreeMap::new();
         let n = self.records.len();
@@ -101,40 +104,20 @@ impl Frames<'_> {
                     layer,
                     style,
                 } => {
-                    let next = slots.get(i + 1).and_then(|(_, v)| v.iter().flatten().next().copied());
-                    let fill_over = match next {
-                        Some(Item::Strokes {
-                            first: f2,
-                            count: c2,
-                            layer: Layer::Fill,
-                            style: s2,
-                        }) if *layer == Layer::Ink && f2 == first && c2 == count => s2.fill,
-                        _ => None,
-                    };
                     let strokes = *first..*first + *count;
                     let art = &self.art[*first];
-                    match (layer, fill_over) {
-                        // The ink tube is the fill tube grown by the ink width: an opaque
-                        // fill over its own outline stroked twice that wide, round joined.
-                        (Layer::Ink, Some(fill)) if fill.a == 255 => {
-                            let ink = style.fill.expect("an ink part is filled with the ink");
-                            let styles = vec![
-                                doc::fill(fill),
-                                doc::stroke(ink, fixed(doc::num(2.0 * art.style.ink_width, self.decimals))),
-                            ];
-                            painted.push(self.strokes_group(strokes, Geometry::Tube(0.0), styles, &present));
-                            i += 1;
-                        }
-                        (Layer::Ink, _) => {
-                            let ink = style.fill.expect("an ink part is filled with the ink");
-                            let grow = art.style.ink_width;
-                            painted.push(self.strokes_group(
-                                strokes,
-                                Geometry::Tube(grow),
-                                vec![doc::fill(ink)],
-                                &present,
-                            ));
-                        }
+                    // A limb's ink is its tube grown by the ink width, filled under its fill
+                    // tube, as the rasterizer draws it (a stroke under the fill would do in
+                    // one group, but not every player keeps a group's styles in order).
+                    let (geometry, styles) = match layer {
+                        Layer::Ink => (
+                            Geometry::Tube(art.style.ink_width),
+                            vec![doc::fill(style.fill.expect("an ink part is filled with the ink"))],
+                        ),
+                        Layer::Fill => (
+                            Geometry::Tube(0.0),
+                            style.fill.map(doc::fill).into_iter().collect(),
+                        ),
                         _ => {
                             let mut styles = Vec::new();
                             if let Some((ink, width)) = style.ink {
@@ -143,22 +126,44 @@ impl Frames<'_> {
                             if let Some(fill) = style.fill {
                                 styles.push(doc::fill(fill));
                             }
-                            let geometry = if *layer == Layer::Fill {
-                                Geometry::Tube(0.0)
-                            } else {
-                                Geometry::Outline
-                            };
-                            painted.push(self.strokes_group(strokes, geometry, styles, &present));
+                            (Geometry::Outline, styles)
                         }
-                    }
+                    };
+                    painted.push(self.strokes_group(strokes, geometry, styles, &present));
                 }
-                Item::Fade { .. } => painted.push(self.fade_group(items)),
-                Item::Line { .. } => painted.push(self.line_group(items)),
+                Item::Fade { .. } => painted.push((None, self.fade_group(items))),
+                Item::Line { .. } => painted.push((None, self.line_group(items))),
             }
             i += 1;
         }
-        painted.reverse();
-        painted
+        // Strokes that follow one another on one rigid bone share a layer moved by its
+        // transform; the strokes between them share a layer that does not move.
+        let mut runs: Vec<(Option<usize>, Vec<J>)> = Vec::new();
+        for (bone, g) in painted {
+            match runs.last_mut() {
+                Some((b, groups)) if *b == bone => groups.push(g),
+                _ => runs.push((bone, vec![g])),
+            }
+        }
+        let n = self.records.len();
+        let mut layers: Vec<J> = runs
+            .into_iter()
+            .enumerate()
+            .map(|(k, (bone, mut groups))| {
+                groups.reverse();
+                let (name, ks) = match bone {
+                    Some(b) => (self.bone_names[b].clone(), self.bone_transform(b)),
+                    None => (format!("strokes {k}"), doc::identity(true)),
+                };
+                let mut layer = doc::shape_layer(&name, first_ind + k, n, ks, groups);
+                if let J::Obj(fields) = &mut layer {
+                    fields.insert(3, ("parent", J::from(parent)));
+                }
+                layer
+            })
+            .collect();
+        layers.reverse();
+        layers
     }
 
     /// Whether stroke `pos` is on one bone that is straight, and unstretched, on every frame:
@@ -194,7 +199,7 @@ impl Frames<'_> {
         geometry: Geometry,
         styles: Vec<J>,
         present: &[bool],
-    ) -> J {
+    ) -> (Option<usize>, J) {
         let name = self.art[strokes.clone()]
             .iter()
             .map(|a| a.name.as_str())
@@ -207,28 +212,15 @@ impl Frames<'_> {
         );
         let mut fitter = Fitter::new(self.tolerance);
         let mut items = Vec::new();
+        let mut on_bone = None;
         let tr = if strokes.len() == 1 && self.rigid(strokes.start) {
-            let bone = self.art[strokes.start].bones[0].index();
+            on_bone = Some(self.art[strokes.start].bones[0].index());
             for p in self.paths(&strokes, geometry, None, &mut fitter) {
                 items.push(obj! { "ty": "sh", "ks": fixed(doc::path(&p, d)) });
             }
-            let mut angle = 0.0f32;
-            let (mut p, mut r) = (Vec::new(), Vec::new());
-            for (k, deformers) in self.deformers.iter().enumerate() {
-                let pose = &deformers[bone].pose;
-                // Unwrapped, so that a key to the next frame turns the short way.
-                let a = pose.angle.to_degrees();
-                angle = if k == 0 {
-                    a
-                } else {
-                    a + 360.0 * ((angle - a) / 360.0).round()
-                };
-                p.push(doc::point(pose.start, d));
-                r.push(doc::num(angle, 3));
-            }
             doc::transform(
-                animated(p, self.keys),
-                animated(r, self.keys),
+                fixed(arr![0, 0]),
+                fixed(J::from(0)),
                 fixed(arr![100, 100]),
                 shown,
                 false,
@@ -257,7 +249,37 @@ impl Frames<'_> {
             )
         };
         items.extend(styles);
-        group(&name, items, tr)
+        (on_bone, group(&name, items, tr))
+    }
+
+    /// The layer transform that places art drawn on `bone` (bone-local units) on every frame.
+    ///
+    /// A layer's, not a group's: rasterlottie 0.3 reads a keyed group rotation through a cache
+    /// keyed by the address of a temporary copy, so two keyed group rotations in one file
+    /// read each other's keys; a layer's rotation is read in place.
+    fn bone_transform(&self, bone: usize) -> J {
+        let d = self.decimals;
+        let mut angle = 0.0f32;
+        let (mut p, mut r) = (Vec::new(), Vec::new());
+        for (k, deformers) in self.deformers.iter().enumerate() {
+            let pose = &deformers[bone].pose;
+            // Unwrapped, so that a key to the next frame turns the short way.
+            let a = pose.angle.to_degrees();
+            angle = if k == 0 {
+                a
+            } else {
+                a + 360.0 * ((angle - a) / 360.0).round()
+            };
+            p.push(doc::point(pose.start, d));
+            r.push(doc::num(angle, 3));
+        }
+        doc::transform(
+            animated(p, self.keys),
+            animated(r, self.keys),
+            fixed(arr![100, 100]),
+            fixed(J::from(100)),
+            true,
+        )
     }
 
     /// A speed line: its outline on every frame (with as many points as it has at most),

@@ -215,8 +215,8 @@ pub(super) fn animated(values: Vec<J>, keys: Keys) -> J {
             Keys::Hold => obj! { "t": t, "s": s, "h": 1 },
             Keys::Linear if t + 1 < n => obj! {
                 "t": t, "s": s,
-                "o": obj! { "x": arr![0], "y": arr![0] },
-                "i": obj! { "x": arr![1], "y": arr![1] }
+                "o": obj! { "x": 0, "y": 0 },
+                "i": obj! { "x": 1, "y": 1 }
             },
             Keys::Linear => obj! { "t": t, "s": s },
         };

@@ -1,0 +1,238 @@
+//! `toonbend export --format lottie` run as a user would, and its files played by two Lottie
+//! players outside Rust: rlottie (the rlottie-python wheel) and lottie-web in Chromium, each
+//! frame against `toonbend still` at the same size, and the file checked against the Lottie
+//! specification's JSON schema.
+//!
+//! The players come from `.ci/run` (a venv with rlottie-python, lottie-specs and jsonschema,
+//! `npm ci` in `tests/players/`, Debian's chromium). `TOONBEND_PLAYERS=1` (CI) makes a
+//! missing player a failure; elsewhere a missing player is skipped with a loud message.
+//! `TOONBEND_PYTHON` names the Python with the wheels (default `python3`).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::support::{compare_images, root, scratch, toonbend};
+
+fn run_ok(args: &[&str]) {
+    let o = toonbend(args);
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+fn refused(args: &[&str], says: &str) {
+    let o = toonbend(args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(err.contains(says), "{args:?}: {err}");
+}
+
+#[test]
+fn lottie_and_dotlottie_files_are_written_whole() {
+    let dir = scratch("lottie-files");
+    let json = dir.join("walk.json");
+    let zipped = dir.join("walk.lottie");
+    let (j, z) = (json.display().to_string(), zipped.display().to_string());
+    let base = ["export", "builtin:walker", "--clip", "walk", "--format", "lottie", "--size", "128x128"];
+    run_ok(&[&base[..], &["-o", &j]].concat());
+    run_ok(&[&base[..], &["-o", &z]].concat());
+    let text = std::fs::read(&json).unwrap();
+    let doc: serde_json::Value = serde_json::from_slice(&text).unwrap();
+    assert_eq!((doc["w"].as_u64(), doc["op"].as_u64()), (Some(128), Some(28)));
+    // The archive stores the animation's bytes as they are, beside its manifest.
+    let archive = std::fs::read(&zipped).unwrap();
+    assert_eq!(&archive[..4], b"PK\x03\x04");
+    let at = archive
+        .windows(16)
+        .position(|w| w == &text[..16])
+        .expect("the animation inside");
+    assert_eq!(&archive[at..at + text.len()], &text[..]);
+    assert!(archive.windows(13).any(|w| w == b"manifest.json"));
+    // --cycles plays the walk twice over; --frames picks a range of them.
+    let twice = dir.join("twice.json");
+    run_ok(&[&base[..], &["--cycles", "2", "--frames", "20..39", "-o", &twice.display().to_string()]].concat());
+    let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&twice).unwrap()).unwrap();
+    assert_eq!(doc["op"].as_u64(), Some(20));
+    // Nothing else in the directory: no temporary file left behind.
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["twice.json", "walk.json", "walk.lottie"]);
+}
+
+#[test]
+fn lottie_refuses_what_other_outputs_refuse() {
+    let dir = scratch("lottie-refusals");
+    let file = dir.join("a.json");
+    let f = file.display().to_string();
+    let base = ["export", "builtin:walker", "--format", "lottie", "--size", "64x64"];
+    fn with<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
+        [base, extra].concat()
+    }
+    refused(&with(&base, &["-o", &dir.join("a.png").display().to_string()]), ".json (Lottie) or .lottie");
+    refused(&with(&base, &["-o", &f, "--single-file"]), "--single-file");
+    refused(&with(&base, &["-o", &f, "--compare", "--straight"]), "--straight");
+    refused(&with(&base, &["-o", &f, "--tolerance", "0"]), "--tolerance");
+    refused(&with(&base, &["-o", &f, "--clip", "walk", "--cycles", "2", "--frames", "0..56"]), "frames 0 to 55");
+    refused(&with(&base, &["-o", &f, "--clip", "throw", "--cycles", "2"]), "does not loop");
+    let missing = dir.join("no/such/dir/a.json");
+    refused(&with(&base, &["-o", &missing.display().to_string()]), "does not exist");
+    refused(&with(&base, &["-o", &dir.display().to_string()]), "expected a file name ending");
+    // The Lottie flags belong to Lottie.
+    let out = dir.join("svg").display().to_string();
+    for flag in [["--hold-keys"].as_slice(), &["--no-stage"], &["--compare"], &["--tolerance", "1"]] {
+        let args = [&["export", "builtin:walker", "--format", "svg", "--out", &out][..], flag].concat();
+        refused(&args, "only with --format lottie");
+    }
+    // An existing file is kept without --force, replaced with it.
+    std::fs::write(&file, b"keep").unwrap();
+    refused(&with(&base, &["-o", &f]), "--force");
+    assert_eq!(std::fs::read(&file).unwrap(), b"keep");
+    run_ok(&with(&base, &["-o", &f, "--force"]));
+    assert!(std::fs::read(&file).unwrap().starts_with(b"{\"v\""));
+}
+
+/// A player's name and how to run it, or why it cannot run here.
+struct Players {
+    python: String,
+    node_ok: Result<(), String>,
+    python_ok: Result<(), String>,
+}
+
+fn players() -> Players {
+    let python = std::env::var("TOONBEND_PYTHON").unwrap_or_else(|_| "python3".into());
+    let python_ok = Command::new(&python)
+        .args(["-c", "import rlottie_python, lottie_specs, jsonschema"])
+        .output()
+        .map_err(|e| e.to_string())
+        .and_then(|o| {
+            if o.status.success() {
+                Ok(())
+            } else {
+                Err(String::from_utf8_lossy(&o.stderr).into_owned())
+            }
+        })
+        .map_err(|e| format!("{python} with rlottie-python, lottie-specs and jsonschema: {e}"));
+    let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
+    let modules = root().join("tests/players/node_modules");
+    let node_ok = if !Path::new(&chromium).exists() {
+        Err(format!("no Chromium at {chromium}"))
+    } else if !modules.join("lottie-web").is_dir() || !modules.join("playwright-core").is_dir() {
+        Err("tests/players/node_modules (run npm ci there)".into())
+    } else if Command::new("node").arg("--version").output().is_err() {
+        Err("node".into())
+    } else {
+        Ok(())
+    };
+    Players {
+        python,
+        node_ok,
+        python_ok,
+    }
+}
+
+/// Whether a player can run; when it cannot, fails under `TOONBEND_PLAYERS=1` and says so
+/// loudly otherwise.
+fn available(what: &str, status: &Result<(), String>) -> bool {
+    match status {
+        Ok(()) => true,
+        Err(why) if std::env::var("TOONBEND_PLAYERS").is_ok_and(|v| v == "1") => {
+            panic!("TOONBEND_PLAYERS=1 and {what} cannot run: missing {why}")
+        }
+        Err(why) => {
+            eprintln!(
+                "\n!!! SKIPPED: {what} is not installed here (missing {why}); .ci/run installs it and \
+                 sets TOONBEND_PLAYERS=1 !!!\n"
+            );
+            false
+        }
+    }
+}
+
+fn check(cmd: &mut Command) {
+    let o = cmd.output().unwrap_or_else(|e| panic!("{cmd:?}: {e}"));
+    assert!(
+        o.status.success(),
+        "{cmd:?}:\n{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+fn load(path: &Path) -> image::RgbaImage {
+    image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8()
+}
+
+/// Each player's frames of the walk, the run and the throw against `toonbend still`.
+#[test]
+fn rlottie_and_lottie_web_play_the_frames_toonbend_draws() {
+    let p = players();
+    let with_rlottie = available("rlottie (rlottie-python)", &p.python_ok);
+    let with_web = available("lottie-web in Chromium (playwright-core)", &p.node_ok);
+    if !with_rlottie && !with_web {
+        return;
+    }
+    let dir = scratch("lottie-players");
+    let drivers = root().join("tests/players");
+    let size = "512x512";
+    let mut files: Vec<PathBuf> = Vec::new();
+    for (clip, frames) in [
+        ("walk", [0, 7, 14, 21, 27]),
+        ("run", [0, 4, 8, 12, 15]),
+        ("throw", [0, 8, 16, 24, 31]),
+    ] {
+        let file = dir.join(format!("{clip}.json"));
+        let f = file.display().to_string();
+        run_ok(&["export", "builtin:walker", "--clip", clip, "--format", "lottie", "--size", size, "-o", &f]);
+        files.push(file.clone());
+        let frame_args: Vec<String> = frames.iter().map(ToString::to_string).collect();
+        let mut players: Vec<(&str, PathBuf)> = Vec::new();
+        if with_rlottie {
+            let out = dir.join(format!("{clip}-rlottie"));
+            check(
+                Command::new(&p.python)
+                    .arg(drivers.join("rlottie_frames.py"))
+                    .arg(&file)
+                    .arg(&out)
+                    .args(&frame_args),
+            );
+            players.push(("rlottie", out));
+        }
+        if with_web {
+            let out = dir.join(format!("{clip}-lottie-web"));
+            check(
+                Command::new("node")
+                    .arg(drivers.join("lottie_web_frames.mjs"))
+                    .arg(&file)
+                    .arg(&out)
+                    .args(&frame_args),
+            );
+            players.push(("lottie-web", out));
+        }
+        for t in frames {
+            let png = dir.join(format!("{clip}-{t}.png"));
+            let ps = png.display().to_string();
+            run_ok(&["still", "builtin:walker", "--clip", clip, "--frame", &t.to_string(), "--size", size, "-o", &ps]);
+            let expected = load(&png);
+            let allowed = (expected.width() * expected.height()) as usize / 100;
+            for (player, out) in &players {
+                let actual = load(&out.join(format!("frame_{t}.png")));
+                if let Err(e) = compare_images(&format!("lottie_{player}_{clip}_{t}"), &expected, &actual, 16, allowed) {
+                    panic!("{player}: {e}");
+                }
+            }
+        }
+    }
+    if with_rlottie {
+        let zipped = dir.join("walk.lottie");
+        run_ok(&["export", "builtin:walker", "--clip", "walk", "--format", "lottie", "-o", &zipped.display().to_string()]);
+        files.push(zipped);
+        check(Command::new(&p.python).arg(drivers.join("validate_schema.py")).args(&files));
+    }
+}
