@@ -155,6 +155,20 @@ fn growth(c: &mut Criterion) {
     g.finish();
 }
 
+/// One cycle of the walk (28 frames) exported as Lottie at 512x512, the renderer built once.
+fn lottie_export(c: &mut Criterion) {
+    let rig = walker();
+    let clip = rig.clip_id("walk").unwrap();
+    let r = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings(512)).unwrap();
+    let options = toonbend::export::LottieOptions::default();
+    let mut g = c.benchmark_group("lottie");
+    g.throughput(Throughput::Elements(r.frames() as u64));
+    g.bench_function("walk_512px", |b| {
+        b.iter(|| toonbend::export::lottie_json(black_box(&r), 0..r.frames(), &options).unwrap())
+    });
+    g.finish();
+}
+
 /// Short runs: the whole file finishes in a few minutes on two shared cores.
 fn config() -> Criterion {
     Criterion::default()
@@ -166,6 +180,6 @@ fn config() -> Criterion {
 criterion_group! {
     name = benches;
     config = config();
-    targets = bend_solve, deform_limb, raster_and_encode, growth
+    targets = bend_solve, deform_limb, raster_and_encode, growth, lottie_export
 }
 criterion_main!(benches);

@@ -268,6 +268,39 @@ pub fn limb_rig(limbs: usize, frames: u32) -> Result<Rig, crate::RigError> {
     Rig::from_json(&rig.to_string())
 }
 
+/// One cycle of a clip exported as a Lottie animation, timed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LottieTiming {
+    /// Frames exported (the clip's).
+    pub frames: usize,
+    /// The median milliseconds of one export of every frame (the renderer built beforehand).
+    pub ms: f64,
+    /// The file's size in bytes.
+    pub bytes: usize,
+}
+
+/// Times [`lottie_json`](crate::export::lottie_json) of every frame of `renderer`'s clip, over
+/// at least `budget` (three runs at least), and takes the median.
+///
+/// # Errors
+/// As [`lottie_json`](crate::export::lottie_json).
+pub fn time_lottie(renderer: &ClipRenderer<'_>, budget: Duration) -> Result<LottieTiming, RenderError> {
+    let options = crate::export::LottieOptions::default();
+    let frames = renderer.frames();
+    let (mut runs, mut bytes) = (Vec::new(), 0);
+    let start = Instant::now();
+    while runs.len() < 3 || start.elapsed() < budget {
+        let t = Instant::now();
+        bytes = crate::export::lottie_json(renderer, 0..frames, &options)?.len();
+        runs.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    Ok(LottieTiming {
+        frames,
+        ms: median(&mut runs),
+        bytes,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -326,5 +359,20 @@ mod tests {
         );
         let r = time_realtime(&rig, clip, Duration::ZERO);
         assert_eq!(r.bones_per_tick, 4);
+    }
+
+    #[test]
+    fn the_lottie_timing_exports_every_frame() {
+        let rig = limb_rig(2, 6).unwrap();
+        let clip = rig.clip_id("swing").unwrap();
+        let settings = RenderSettings {
+            width: 64,
+            height: 64,
+            ..RenderSettings::default()
+        };
+        let renderer = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).unwrap();
+        let t = time_lottie(&renderer, Duration::ZERO).unwrap();
+        assert_eq!(t.frames, 6);
+        assert!(t.ms > 0.0 && t.bytes > 1000, "{t:?}");
     }
 }

@@ -82,7 +82,8 @@
 //!   [`solve::Shaping`]); with `render`, the line of action and speed lines as overlays.
 //! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), and `figure`
 //!   (labels in a shipped font, the Figure 3, 8 and 9 layouts, GIF, APNG and PNG output),
-//!   and `export` (frames as SVG documents that overlay the PNG frames, or as JSON geometry).
+//!   and `export` (frames as SVG documents that overlay the PNG frames, as JSON geometry, or
+//!   as one Lottie animation).
 //!   `bench` holds what `toonbend bench` and the Criterion benches time.
 //!
 //! ## Features

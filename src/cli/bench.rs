@@ -127,6 +127,7 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
     let budget = Duration::from_millis(300);
     let bend = time_bend_solve(&rig, clip, &options, budget);
     let realtime = time_realtime(&rig, clip, budget);
+    let lottie = lottie_walk(&rig, clip, &options, budget)?;
     if let Some(path) = &a.dump_geometry {
         dump_geometry(path, a.force, &renderer, (0..frames).map(frame_at))?;
     }
@@ -174,6 +175,12 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
             "seconds": gif.time.as_secs_f64(),
             "bytes": gif.bytes,
         })),
+        "lottie": json!({
+            "frames": lottie.frames,
+            "size": [LOTTIE_SIDE, LOTTIE_SIDE],
+            "ms": lottie.ms,
+            "bytes": lottie.bytes,
+        }),
         "peak_rss_mb": peak_rss_mb(),
     });
     let mut out = std::io::stdout().lock();
@@ -366,8 +373,37 @@ fn print_text(out: &mut impl Write, r: &serde_json::Value) -> std::io::Result<()
             f(&g["bytes"]) / 1024.0
         )?;
     }
+    let l = &r["lottie"];
+    writeln!(
+        out,
+        "  export lottie     {:8.2} ms for {} frames at {}x{}, {:.0} KiB of JSON",
+        f(&l["ms"]),
+        l["frames"],
+        l["size"][0],
+        l["size"][1],
+        f(&l["bytes"]) / 1024.0
+    )?;
     match r["peak_rss_mb"].as_f64() {
         Some(mb) => writeln!(out, "  peak memory       {mb:8.1} MB (VmHWM)"),
         None => writeln!(out, "  peak memory       not known on this system"),
     }
+}
+
+/// The side of the Lottie export timed: the walk's size in the README.
+const LOTTIE_SIDE: u32 = 512;
+
+/// One cycle of the clip exported as Lottie at 512x512 (`export --format lottie`), timed.
+fn lottie_walk(
+    rig: &Rig,
+    clip: ClipId,
+    options: &SolveOptions,
+    budget: Duration,
+) -> anyhow::Result<toonbend::bench::LottieTiming> {
+    let settings = RenderSettings {
+        width: LOTTIE_SIDE,
+        height: LOTTIE_SIDE,
+        ..RenderSettings::default()
+    };
+    let renderer = ClipRenderer::new(rig, clip, options, &settings)?;
+    Ok(toonbend::bench::time_lottie(&renderer, budget)?)
 }

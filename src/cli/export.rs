@@ -176,7 +176,11 @@ fn range_end(rig: &Rig, clip: ClipId, cycles: u32) -> usize {
 
 /// `--format lottie`: one file, written whole or not at all.
 fn export_lottie(a: &ExportArgs, rig: &Rig, clip: ClipId, range: FrameRange) -> anyhow::Result<()> {
-    let ext = a.out.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let ext = a
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
     let zipped = match ext.as_deref() {
         Some("json") => false,
         Some("lottie") => true,
@@ -230,7 +234,13 @@ fn export_lottie(a: &ExportArgs, rig: &Rig, clip: ClipId, range: FrameRange) -> 
             .clip(clip)
             .name()
             .chars()
-            .map(|c| if c.is_ascii_alphanumeric() || c == '-' { c } else { '_' })
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '-' {
+                    c
+                } else {
+                    '_'
+                }
+            })
             .collect();
         dotlottie(&id, json.as_bytes())
     } else {

@@ -234,8 +234,9 @@ impl Jobs<'_> {
         let renderer = toonbend::render::ClipRenderer::new(self.rig, self.clip, &self.options, &settings)
             .map_err(|e| anyhow::Error::new(e).context("the Lottie walk"))?;
         let frames = 0..renderer.frames();
-        let json = toonbend::export::lottie_json(&renderer, frames, &toonbend::export::LottieOptions::default())
-            .map_err(|e| anyhow::Error::new(e).context("the Lottie walk"))?;
+        let json =
+            toonbend::export::lottie_json(&renderer, frames, &toonbend::export::LottieOptions::default())
+                .map_err(|e| anyhow::Error::new(e).context("the Lottie walk"))?;
         write_file(path, json.as_bytes(), self.force)?;
         println!("wrote {}", path.display());
         Ok(())

@@ -60,7 +60,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Render one frame of a clip as a PNG file.
     Still(render::StillArgs),
-    /// Export a clip's bent frames as SVG documents or JSON geometry: DIR/frame_0000.svg, ...
+    /// Export a clip's bent frames as SVG documents or JSON geometry (DIR/frame_0000.svg, ...),
+    /// or as one Lottie animation (FILE.json, FILE.lottie).
     Export(export::ExportArgs),
     /// Time the whole pipeline (sample, bend, deform, rasterize, PNG-encode into memory).
     Bench(bench::BenchArgs),

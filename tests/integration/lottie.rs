@@ -56,7 +56,11 @@ fn rasterlottie_draws_the_frames_the_png_renderer_draws() {
                 .render_frame(&animation, t as f32, rasterlottie::RenderConfig::default())
                 .unwrap();
             let expected = crate::support::straight_rgba(&r.frame_pixmap(t).unwrap());
-            assert_close(&format!("lottie_rasterlottie_{clip}_{t}"), &expected, &straight_rgba(&frame));
+            assert_close(
+                &format!("lottie_rasterlottie_{clip}_{t}"),
+                &expected,
+                &straight_rgba(&frame),
+            );
         }
     }
 }
@@ -99,14 +103,18 @@ fn paths(v: &Value, out: &mut Vec<(String, Value)>, name: &str) {
 fn keyed_paths_keep_their_vertices_and_rigid_strokes_are_not_keyed() {
     let rig = walker();
     let r = renderer(&rig, "walk", 512, &SolveOptions::default());
-    let doc: Value = serde_json::from_str(&lottie_json(&r, 0..r.frames(), &LottieOptions::default()).unwrap()).unwrap();
+    let doc: Value =
+        serde_json::from_str(&lottie_json(&r, 0..r.frames(), &LottieOptions::default()).unwrap()).unwrap();
     let mut all = Vec::new();
     paths(&doc["layers"], &mut all, "");
     let mut keyed = Vec::new();
     for (name, ks) in &all {
         if ks["a"] == 1 {
             let keys = ks["k"].as_array().unwrap();
-            let counts: Vec<usize> = keys.iter().map(|k| k["s"][0]["v"].as_array().unwrap().len()).collect();
+            let counts: Vec<usize> = keys
+                .iter()
+                .map(|k| k["s"][0]["v"].as_array().unwrap().len())
+                .collect();
             assert!(counts.iter().all(|&c| c == counts[0]), "{name}: {counts:?}");
             // Bent limbs are keyed on every frame of the walk.
             assert_eq!(keys.len(), r.frames(), "{name}");
@@ -119,11 +127,21 @@ fn keyed_paths_keep_their_vertices_and_rigid_strokes_are_not_keyed() {
     // The head's strokes share one layer moved by the head bone's transform, under the
     // character's null layer that places the world on the canvas.
     let layers = doc["layers"].as_array().unwrap();
-    assert_eq!((layers[0]["nm"].as_str(), layers[0]["ty"].as_u64()), (Some("character"), Some(3)));
+    assert_eq!(
+        (layers[0]["nm"].as_str(), layers[0]["ty"].as_u64()),
+        (Some("character"), Some(3))
+    );
     let head = layers.iter().find(|l| l["nm"] == "head").expect("a head layer");
     assert_eq!(head["parent"], layers[0]["ind"]);
-    assert_eq!((head["ks"]["p"]["a"].as_u64(), head["ks"]["r"]["a"].as_u64()), (Some(1), Some(1)));
-    assert_eq!(head["shapes"].as_array().unwrap().len(), 11, "the head's eleven strokes");
+    assert_eq!(
+        (head["ks"]["p"]["a"].as_u64(), head["ks"]["r"]["a"].as_u64()),
+        (Some(1), Some(1))
+    );
+    assert_eq!(
+        head["shapes"].as_array().unwrap().len(),
+        11,
+        "the head's eleven strokes"
+    );
 }
 
 #[test]
@@ -145,12 +163,18 @@ fn the_bent_walk_at_512_is_small() {
 fn hold_keys_no_stage_and_the_comparison() {
     let rig = walker();
     let r = renderer(&rig, "walk", 96, &SolveOptions::default());
-    let doc = |o: &LottieOptions| -> Value { serde_json::from_str(&lottie_json(&r, 2..9, o).unwrap()).unwrap() };
+    let doc =
+        |o: &LottieOptions| -> Value { serde_json::from_str(&lottie_json(&r, 2..9, o).unwrap()).unwrap() };
     let plain = doc(&LottieOptions::default());
     assert_eq!((plain["ip"].as_u64(), plain["op"].as_u64()), (Some(0), Some(7)));
     assert_eq!(plain["fr"], 24);
     let names = |d: &Value| -> Vec<String> {
-        d["layers"].as_array().unwrap().iter().map(|l| l["nm"].as_str().unwrap().to_string()).collect()
+        d["layers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| l["nm"].as_str().unwrap().to_string())
+            .collect()
     };
     let all = names(&plain);
     assert_eq!(all[0], "character");
@@ -165,7 +189,10 @@ fn hold_keys_no_stage_and_the_comparison() {
         ..LottieOptions::default()
     });
     let text = held.to_string();
-    assert!(text.contains("\"h\":1") && !text.contains("\"i\":{\"x\""), "hold keys only");
+    assert!(
+        text.contains("\"h\":1") && !text.contains("\"i\":{\"x\""),
+        "hold keys only"
+    );
     assert!(plain.to_string().contains("\"i\":{\"x\""));
 
     let straight = renderer(
@@ -178,9 +205,15 @@ fn hold_keys_no_stage_and_the_comparison() {
         },
     );
     let both: Value =
-        serde_json::from_str(&compare_lottie_json(&straight, &r, 0..28, &LottieOptions::default()).unwrap()).unwrap();
+        serde_json::from_str(&compare_lottie_json(&straight, &r, 0..28, &LottieOptions::default()).unwrap())
+            .unwrap();
     assert_eq!((both["w"].as_u64(), both["h"].as_u64()), (Some(192), Some(96)));
-    let refs: Vec<&str> = both["layers"].as_array().unwrap().iter().map(|l| l["refId"].as_str().unwrap()).collect();
+    let refs: Vec<&str> = both["layers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l["refId"].as_str().unwrap())
+        .collect();
     assert_eq!(refs, ["straight", "bent"]);
     let animation = rasterlottie::Animation::from_json_str(&both.to_string()).unwrap();
     let frame = rasterlottie::Renderer::default()
@@ -204,7 +237,13 @@ fn overlays_are_drawn_too() {
     };
     settings.overlays.line_of_action = true;
     settings.overlays.motion_lines = Some(toonbend::geom::SpeedLineSettings::default());
-    let r = ClipRenderer::new(&rig, rig.clip_id("run").unwrap(), &SolveOptions::default(), &settings).unwrap();
+    let r = ClipRenderer::new(
+        &rig,
+        rig.clip_id("run").unwrap(),
+        &SolveOptions::default(),
+        &settings,
+    )
+    .unwrap();
     let json = lottie_json(&r, 0..r.frames(), &LottieOptions::default()).unwrap();
     assert!(json.contains("\"speed line\"") && json.contains("\"line-of-action\""));
     let animation = rasterlottie::Animation::from_json_str(&json).unwrap();

@@ -22,6 +22,22 @@ fn run_ok(args: &[&str]) {
     );
 }
 
+/// `toonbend export builtin:walker --clip CLIP --format lottie -o OUT` with `extra` flags.
+fn export_lottie(clip: &str, out: &Path, extra: &[&str]) {
+    let out = out.display().to_string();
+    let args = [
+        "export",
+        "builtin:walker",
+        "--clip",
+        clip,
+        "--format",
+        "lottie",
+        "-o",
+        &out,
+    ];
+    run_ok(&[&args[..], extra].concat());
+}
+
 fn refused(args: &[&str], says: &str) {
     let o = toonbend(args);
     let err = String::from_utf8_lossy(&o.stderr);
@@ -34,10 +50,8 @@ fn lottie_and_dotlottie_files_are_written_whole() {
     let dir = scratch("lottie-files");
     let json = dir.join("walk.json");
     let zipped = dir.join("walk.lottie");
-    let (j, z) = (json.display().to_string(), zipped.display().to_string());
-    let base = ["export", "builtin:walker", "--clip", "walk", "--format", "lottie", "--size", "128x128"];
-    run_ok(&[&base[..], &["-o", &j]].concat());
-    run_ok(&[&base[..], &["-o", &z]].concat());
+    export_lottie("walk", &json, &["--size", "128x128"]);
+    export_lottie("walk", &zipped, &["--size", "128x128"]);
     let text = std::fs::read(&json).unwrap();
     let doc: serde_json::Value = serde_json::from_slice(&text).unwrap();
     assert_eq!((doc["w"].as_u64(), doc["op"].as_u64()), (Some(128), Some(28)));
@@ -52,7 +66,11 @@ fn lottie_and_dotlottie_files_are_written_whole() {
     assert!(archive.windows(13).any(|w| w == b"manifest.json"));
     // --cycles plays the walk twice over; --frames picks a range of them.
     let twice = dir.join("twice.json");
-    run_ok(&[&base[..], &["--cycles", "2", "--frames", "20..39", "-o", &twice.display().to_string()]].concat());
+    export_lottie(
+        "walk",
+        &twice,
+        &["--size", "128x128", "--cycles", "2", "--frames", "20..39"],
+    );
     let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&twice).unwrap()).unwrap();
     assert_eq!(doc["op"].as_u64(), Some(20));
     // Nothing else in the directory: no temporary file left behind.
@@ -69,23 +87,57 @@ fn lottie_refuses_what_other_outputs_refuse() {
     let dir = scratch("lottie-refusals");
     let file = dir.join("a.json");
     let f = file.display().to_string();
-    let base = ["export", "builtin:walker", "--format", "lottie", "--size", "64x64"];
+    let base = [
+        "export",
+        "builtin:walker",
+        "--format",
+        "lottie",
+        "--size",
+        "64x64",
+    ];
     fn with<'a>(base: &[&'a str], extra: &[&'a str]) -> Vec<&'a str> {
         [base, extra].concat()
     }
-    refused(&with(&base, &["-o", &dir.join("a.png").display().to_string()]), ".json (Lottie) or .lottie");
+    refused(
+        &with(&base, &["-o", &dir.join("a.png").display().to_string()]),
+        ".json (Lottie) or .lottie",
+    );
     refused(&with(&base, &["-o", &f, "--single-file"]), "--single-file");
     refused(&with(&base, &["-o", &f, "--compare", "--straight"]), "--straight");
     refused(&with(&base, &["-o", &f, "--tolerance", "0"]), "--tolerance");
-    refused(&with(&base, &["-o", &f, "--clip", "walk", "--cycles", "2", "--frames", "0..56"]), "frames 0 to 55");
-    refused(&with(&base, &["-o", &f, "--clip", "throw", "--cycles", "2"]), "does not loop");
+    refused(
+        &with(
+            &base,
+            &["-o", &f, "--clip", "walk", "--cycles", "2", "--frames", "0..56"],
+        ),
+        "frames 0 to 55",
+    );
+    refused(
+        &with(&base, &["-o", &f, "--clip", "throw", "--cycles", "2"]),
+        "does not loop",
+    );
     let missing = dir.join("no/such/dir/a.json");
-    refused(&with(&base, &["-o", &missing.display().to_string()]), "does not exist");
-    refused(&with(&base, &["-o", &dir.display().to_string()]), "expected a file name ending");
+    refused(
+        &with(&base, &["-o", &missing.display().to_string()]),
+        "does not exist",
+    );
+    refused(
+        &with(&base, &["-o", &dir.display().to_string()]),
+        "expected a file name ending",
+    );
     // The Lottie flags belong to Lottie.
     let out = dir.join("svg").display().to_string();
-    for flag in [["--hold-keys"].as_slice(), &["--no-stage"], &["--compare"], &["--tolerance", "1"]] {
-        let args = [&["export", "builtin:walker", "--format", "svg", "--out", &out][..], flag].concat();
+    for flag in [
+        ["--hold-keys"].as_slice(),
+        &["--no-stage"],
+        &["--compare"],
+        &["--tolerance", "1"],
+    ] {
+        let args = [
+            &["export", "builtin:walker", "--format", "svg", "--out", &out][..],
+            flag,
+        ]
+        .concat();
         refused(&args, "only with --format lottie");
     }
     // An existing file is kept without --force, replaced with it.
@@ -188,8 +240,7 @@ fn rlottie_and_lottie_web_play_the_frames_toonbend_draws() {
         ("throw", [0, 8, 16, 24, 31]),
     ] {
         let file = dir.join(format!("{clip}.json"));
-        let f = file.display().to_string();
-        run_ok(&["export", "builtin:walker", "--clip", clip, "--format", "lottie", "--size", size, "-o", &f]);
+        export_lottie(clip, &file, &["--size", size]);
         files.push(file.clone());
         let frame_args: Vec<String> = frames.iter().map(ToString::to_string).collect();
         let mut players: Vec<(&str, PathBuf)> = Vec::new();
@@ -218,12 +269,29 @@ fn rlottie_and_lottie_web_play_the_frames_toonbend_draws() {
         for t in frames {
             let png = dir.join(format!("{clip}-{t}.png"));
             let ps = png.display().to_string();
-            run_ok(&["still", "builtin:walker", "--clip", clip, "--frame", &t.to_string(), "--size", size, "-o", &ps]);
+            run_ok(&[
+                "still",
+                "builtin:walker",
+                "--clip",
+                clip,
+                "--frame",
+                &t.to_string(),
+                "--size",
+                size,
+                "-o",
+                &ps,
+            ]);
             let expected = load(&png);
             let allowed = (expected.width() * expected.height()) as usize / 100;
             for (player, out) in &players {
                 let actual = load(&out.join(format!("frame_{t}.png")));
-                if let Err(e) = compare_images(&format!("lottie_{player}_{clip}_{t}"), &expected, &actual, 16, allowed) {
+                if let Err(e) = compare_images(
+                    &format!("lottie_{player}_{clip}_{t}"),
+                    &expected,
+                    &actual,
+                    16,
+                    allowed,
+                ) {
                     panic!("{player}: {e}");
                 }
             }
@@ -231,8 +299,12 @@ fn rlottie_and_lottie_web_play_the_frames_toonbend_draws() {
     }
     if with_rlottie {
         let zipped = dir.join("walk.lottie");
-        run_ok(&["export", "builtin:walker", "--clip", "walk", "--format", "lottie", "-o", &zipped.display().to_string()]);
+        export_lottie("walk", &zipped, &[]);
         files.push(zipped);
-        check(Command::new(&p.python).arg(drivers.join("validate_schema.py")).args(&files));
+        check(
+            Command::new(&p.python)
+                .arg(drivers.join("validate_schema.py"))
+                .args(&files),
+        );
     }
 }

@@ -95,7 +95,12 @@ impl Frames<'_> {
         let mut i = 0;
         while i < slots.len() {
             let items = &slots[i].1;
-            let any = items.iter().flatten().next().copied().expect("a slot has an item");
+            let any = items
+                .iter()
+                .flatten()
+                .next()
+                .copied()
+                .expect("a slot has an item");
             let present: Vec<bool> = items.iter().map(Option::is_some).collect();
             match any {
                 Item::Strokes {
@@ -173,13 +178,22 @@ impl Frames<'_> {
         let [bone] = art.bones[..] else { return false };
         self.deformers.iter().all(|d| {
             let d = &d[bone.index()];
-            d.arc.bend() == 0.0 && d.blend.is_none() && d.span.is_none() && (d.pose.stretch - 1.0).abs() < 1e-6
+            d.arc.bend() == 0.0
+                && d.blend.is_none()
+                && d.span.is_none()
+                && (d.pose.stretch - 1.0).abs() < 1e-6
         })
     }
 
     /// The paths of strokes `strokes` (drawing positions) on frame `f` through their chains,
     /// or as drawn in the rig with `on_bone`.
-    fn paths(&self, strokes: &std::ops::Range<usize>, geometry: Geometry, f: Option<usize>, fitter: &mut Fitter) -> Vec<BezierPath> {
+    fn paths(
+        &self,
+        strokes: &std::ops::Range<usize>,
+        geometry: Geometry,
+        f: Option<usize>,
+        fitter: &mut Fitter,
+    ) -> Vec<BezierPath> {
         fitter.restart();
         let mut out = Vec::new();
         for art in &self.art[strokes.clone()] {
@@ -207,7 +221,10 @@ impl Frames<'_> {
             .join(", ");
         let d = self.decimals;
         let shown = animated(
-            present.iter().map(|&p| J::from(if p { 100 } else { 0 })).collect(),
+            present
+                .iter()
+                .map(|&p| J::from(if p { 100 } else { 0 }))
+                .collect(),
             Keys::Hold,
         );
         let mut fitter = Fitter::new(self.tolerance);
@@ -218,35 +235,37 @@ impl Frames<'_> {
             for p in self.paths(&strokes, geometry, None, &mut fitter) {
                 items.push(obj! { "ty": "sh", "ks": fixed(doc::path(&p, d)) });
             }
-            doc::transform(
-                fixed(arr![0, 0]),
-                fixed(J::from(0)),
-                fixed(arr![100, 100]),
-                shown,
-                false,
-            )
+            doc::faded(shown, false)
         } else {
-            // First every frame grows the curves' piece counts, then every frame is fitted
-            // with the counts the worst one needs.
+            // First every frame grows the curves' piece counts, then every frame fitted
+            // before the counts last grew is fitted again with the counts the worst one needs.
+            let mut fitted = Vec::with_capacity(self.records.len());
             for f in 0..self.records.len() {
-                self.paths(&strokes, geometry, Some(f), &mut fitter);
+                let paths = self.paths(&strokes, geometry, Some(f), &mut fitter);
+                fitted.push((paths, fitter.counts().to_vec()));
             }
             fitter.grow = false;
-            let frames: Vec<Vec<BezierPath>> = (0..self.records.len())
-                .map(|f| self.paths(&strokes, geometry, Some(f), &mut fitter))
+            let frames: Vec<Vec<BezierPath>> = fitted
+                .into_iter()
+                .enumerate()
+                .map(|(f, (paths, counts))| {
+                    if counts == fitter.counts() {
+                        paths
+                    } else {
+                        self.paths(&strokes, geometry, Some(f), &mut fitter)
+                    }
+                })
                 .collect();
             for k in 0..frames[0].len() {
-                debug_assert!(frames.iter().all(|paths| paths[k].v.len() == frames[0][k].v.len()));
+                debug_assert!(
+                    frames
+                        .iter()
+                        .all(|paths| paths[k].v.len() == frames[0][k].v.len())
+                );
                 let values = frames.iter().map(|paths| doc::path(&paths[k], d)).collect();
                 items.push(obj! { "ty": "sh", "ks": animated(values, self.keys) });
             }
-            doc::transform(
-                fixed(arr![0, 0]),
-                fixed(J::from(0)),
-                fixed(arr![100, 100]),
-                shown,
-                false,
-            )
+            doc::faded(shown, false)
         };
         items.extend(styles);
         (on_bone, group(&name, items, tr))
@@ -312,7 +331,20 @@ impl Frames<'_> {
                 let (_, _, _, c, opacity) = at(k);
                 let ch = |v: u8| doc::num(f32::from(v) / 255.0, 4);
                 let head = (opacity * f32::from(c.a) / 255.0).clamp(0.0, 1.0);
-                arr![0, ch(c.r), ch(c.g), ch(c.b), 1, ch(c.r), ch(c.g), ch(c.b), 0, doc::num(head, 4), 1, 0]
+                arr![
+                    0,
+                    ch(c.r),
+                    ch(c.g),
+                    ch(c.b),
+                    1,
+                    ch(c.r),
+                    ch(c.g),
+                    ch(c.b),
+                    0,
+                    doc::num(head, 4),
+                    1,
+                    0
+                ]
             })
             .collect();
         let gradient = obj! {
@@ -321,14 +353,10 @@ impl Frames<'_> {
             "e": animated((0..n).map(|k| doc::point(at(k).2, d)).collect(), self.keys),
             "g": obj! { "p": 2, "k": animated(stops, self.keys) }
         };
-        let shown = (0..n).map(|k| J::from(if fades[k].is_some() { 100 } else { 0 })).collect();
-        let tr = doc::transform(
-            fixed(arr![0, 0]),
-            fixed(J::from(0)),
-            fixed(arr![100, 100]),
-            animated(shown, Keys::Hold),
-            false,
-        );
+        let shown = (0..n)
+            .map(|k| J::from(if fades[k].is_some() { 100 } else { 0 }))
+            .collect();
+        let tr = doc::faded(animated(shown, Keys::Hold), false);
         group(
             "speed line",
             vec![obj! { "ty": "sh", "ks": animated(outline, self.keys) }, gradient],
@@ -352,21 +380,21 @@ impl Frames<'_> {
         for r in 0..most_runs {
             let run_at = |k: usize| lines[k].and_then(|l| l.0.get(r));
             let fallback = (0..items.len()).find_map(run_at).expect("some frame has the run");
-            let most = (0..items.len()).filter_map(run_at).map(|r| r.0.len()).max().unwrap_or(0);
+            let most = (0..items.len())
+                .filter_map(run_at)
+                .map(|r| r.0.len())
+                .max()
+                .unwrap_or(0);
             let values = (0..items.len())
                 .map(|k| {
                     let (points, closed) = run_at(k).unwrap_or(fallback);
                     doc::path(&polygon(&pad(points, *closed, most), *closed), d)
                 })
                 .collect();
-            let shown = (0..items.len()).map(|k| J::from(if run_at(k).is_some() { 100 } else { 0 })).collect();
-            let tr = doc::transform(
-                fixed(arr![0, 0]),
-                fixed(J::from(0)),
-                fixed(arr![100, 100]),
-                animated(shown, Keys::Hold),
-                false,
-            );
+            let shown = (0..items.len())
+                .map(|k| J::from(if run_at(k).is_some() { 100 } else { 0 }))
+                .collect();
+            let tr = doc::faded(animated(shown, Keys::Hold), false);
             groups.push(group(
                 &format!("run {r}"),
                 vec![
@@ -434,10 +462,18 @@ mod tests {
             outline: vec![],
             from: Vec2::ZERO,
             to: Vec2::ZERO,
-            colour: Rgba { r: 0, g: 0, b: 0, a: 255 },
+            colour: Rgba {
+                r: 0,
+                g: 0,
+                b: 0,
+                a: 255,
+            },
             opacity: 1.0,
         };
-        let style = crate::render::PathStyle { fill: None, ink: None };
+        let style = crate::render::PathStyle {
+            fill: None,
+            ink: None,
+        };
         let strokes = |layer| Item::Strokes {
             first: 3,
             count: 1,

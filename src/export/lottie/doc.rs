@@ -198,19 +198,20 @@ pub(super) fn animated(values: Vec<J>, keys: Keys) -> J {
         return fixed(first.clone());
     }
     let n = values.len();
+    let needed: Vec<bool> = (0..n)
+        .map(|t| {
+            let same_before = t > 0 && values[t - 1] == values[t];
+            let same_after = t + 1 < n && values[t + 1] == values[t];
+            match keys {
+                Keys::Hold => !same_before,
+                Keys::Linear => !(same_before && same_after),
+            }
+        })
+        .collect();
     let mut frames = Vec::new();
-    for (t, v) in values.iter().enumerate() {
-        let same_before = t > 0 && values[t - 1] == *v;
-        let same_after = t + 1 < n && values[t + 1] == *v;
-        let needed = match keys {
-            Keys::Hold => !same_before,
-            Keys::Linear => !(same_before && same_after),
-        };
-        if !needed {
-            continue;
-        }
+    for (t, v) in values.into_iter().enumerate().filter(|&(t, _)| needed[t]) {
         // Shapes are objects, and they too are wrapped.
-        let s = if v.is_arr() { v.clone() } else { arr![v.clone()] };
+        let s = if v.is_arr() { v } else { J::Arr(vec![v]) };
         let key = match keys {
             Keys::Hold => obj! { "t": t, "s": s, "h": 1 },
             Keys::Linear if t + 1 < n => obj! {
@@ -246,11 +247,16 @@ pub(super) fn transform(p: J, r: J, s: J, o: J, layer: bool) -> J {
 
 /// The transform that does nothing.
 pub(super) fn identity(layer: bool) -> J {
+    faded(fixed(J::Int(100)), layer)
+}
+
+/// A transform that only sets the opacity `o` (a property).
+pub(super) fn faded(o: J, layer: bool) -> J {
     transform(
         fixed(arr![0, 0]),
         fixed(J::Int(0)),
         fixed(arr![100, 100]),
-        fixed(J::Int(100)),
+        o,
         layer,
     )
 }
@@ -310,7 +316,10 @@ mod tests {
         assert_eq!(text(&same), r#"{"a":0,"k":3}"#);
         let values: Vec<J> = [1, 1, 1, 2, 2].into_iter().map(J::Int).collect();
         let linear = text(&animated(values.clone(), Keys::Linear));
-        let times: Vec<&str> = linear.match_indices("\"t\":").map(|(i, _)| &linear[i + 4..i + 5]).collect();
+        let times: Vec<&str> = linear
+            .match_indices("\"t\":")
+            .map(|(i, _)| &linear[i + 4..i + 5])
+            .collect();
         assert_eq!(times, ["0", "2", "3", "4"]);
         let hold = text(&animated(values, Keys::Hold));
         assert_eq!(

@@ -23,11 +23,11 @@ const STEP: f32 = 1e-2;
 /// The direction of `f` at `t`, from differences that stay inside `[lo, hi]`.
 pub(super) fn derivative(f: &dyn Fn(f32) -> Vec2, t: f32, lo: f32, hi: f32) -> Vec2 {
     let h = STEP * (hi - lo);
+    // Third order at the ends (exact for a cubic), second in between.
     if t - h < lo {
-        // Second order, one-sided forward.
-        (f(t) * -3.0 + f(t + h) * 4.0 - f(t + 2.0 * h)) / (2.0 * h)
+        (f(t) * -11.0 + f(t + h) * 18.0 - f(t + 2.0 * h) * 9.0 + f(t + 3.0 * h) * 2.0) / (6.0 * h)
     } else if t + h > hi {
-        (f(t) * 3.0 - f(t - h) * 4.0 + f(t - 2.0 * h)) / (2.0 * h)
+        (f(t) * 11.0 - f(t - h) * 18.0 + f(t - 2.0 * h) * 9.0 - f(t - 3.0 * h) * 2.0) / (6.0 * h)
     } else {
         (f(t + h) - f(t - h)) / (2.0 * h)
     }
@@ -82,7 +82,8 @@ fn distance_to(c: &Cubic, p: Vec2, mut u: f32) -> f32 {
     for _ in 0..4 {
         let (b, d1, d2) = (eval(c, u) - p, eval_d1(c, u), eval_d2(c, u));
         let den = d1.dot(d1) + b.dot(d2);
-        if !(den.abs() > 1e-12) {
+        // A NaN stops the steps too.
+        if den.abs() <= 1e-12 || den.is_nan() {
             break;
         }
         u = (u - b.dot(d1) / den).clamp(0.0, 1.0);

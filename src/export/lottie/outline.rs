@@ -90,6 +90,11 @@ impl Fitter {
         }
     }
 
+    /// Each curve's piece count so far, in the order the curves are met.
+    pub fn counts(&self) -> &[usize] {
+        &self.counts
+    }
+
     /// Starts a frame: curves are met in the same order on every frame.
     pub fn restart(&mut self) {
         self.next = 0;
@@ -296,10 +301,7 @@ impl StrokeArt {
     /// nonzero rule: the left offsets forward, a round cap, the right offsets back, a round
     /// cap. The tube is cut where its centreline has a corner or changes bone.
     pub fn tube(&self, grow: f32, map: ArtMap<'_>, fitter: &mut Fitter, out: &mut Vec<BezierPath>) {
-        let half = [
-            0.5 * self.style.width[0] + grow,
-            0.5 * self.style.width[1] + grow,
-        ];
+        let half = [0.5 * self.style.width[0] + grow, 0.5 * self.style.width[1] + grow];
         for run in &self.runs {
             let total = run.segs.last().map_or(0.0, |s| s.arc[ARC_SAMPLES]);
             let width = |seg: &LocalSeg, t: f32| {
@@ -395,7 +397,13 @@ fn split_at(seg: &PathSeg, at: &[f32]) -> Vec<PathSeg> {
         let b = f64::from(b);
         for k in 0..STEPS {
             let (mut lo, mut hi) = (k as f64 / STEPS as f64, (k + 1) as f64 / STEPS as f64);
-            if (x(lo) - b) * (x(hi) - b) >= 0.0 || (x(lo) - b) == 0.0 {
+            let (below, above) = (x(lo) - b, x(hi) - b);
+            if above == 0.0 {
+                // On a sample: the next interval starts there and is not searched for it.
+                cuts.push(hi);
+                continue;
+            }
+            if below * above >= 0.0 {
                 continue;
             }
             for _ in 0..40 {
@@ -472,13 +480,22 @@ mod tests {
         .unwrap()
     }
 
+    /// Stroke `index` of [`limb_rig`] as drawn in the rig: its tube, or its outline.
+    fn as_drawn(index: usize, tube: bool) -> Vec<BezierPath> {
+        let art = StrokeArt::new(&limb_rig(), index).unwrap();
+        let (mut out, mut fitter) = (Vec::new(), Fitter::new(0.01));
+        let identity = |_: usize, p: Vec2| p;
+        if tube {
+            art.tube(0.0, &identity, &mut fitter, &mut out);
+        } else {
+            art.outline(&identity, &mut fitter, &mut out);
+        }
+        out
+    }
+
     #[test]
     fn a_straight_two_bone_limb_is_two_capped_pieces_at_its_widths() {
-        let rig = limb_rig();
-        let art = StrokeArt::new(&rig, 0).unwrap();
-        let mut out = Vec::new();
-        let identity = |_: usize, p: Vec2| p;
-        art.tube(0.0, &identity, &mut Fitter::new(0.01), &mut out);
+        let out = as_drawn(0, true);
         assert_eq!(out.len(), 2, "cut where the chain changes bone");
         for path in &out {
             assert!(path.closed);
@@ -495,11 +512,7 @@ mod tests {
 
     #[test]
     fn a_closed_shape_keeps_its_cubics_and_merges_its_closing_vertex() {
-        let rig = limb_rig();
-        let art = StrokeArt::new(&rig, 1).unwrap();
-        let mut out = Vec::new();
-        let identity = |_: usize, p: Vec2| p;
-        art.outline(&identity, &mut Fitter::new(0.01), &mut out);
+        let out = as_drawn(1, false);
         assert_eq!(out.len(), 1);
         let p = &out[0];
         // The cubic, then the closing line back to the start (its end merged into the first).

@@ -133,8 +133,12 @@ pub(super) fn shadows(frames: &[FrameRecord], keys: Keys, ind: usize) -> Option<
         let fallback = ovals.iter().find_map(|(o, _)| *o);
         let at = |k: usize| ovals[k].0.or(fallback).expect("some frame has this shadow");
         let n = frames.len();
-        let p = (0..n).map(|k| doc::point(Vec2::new(at(k).cx, at(k).cy), PX)).collect();
-        let s = (0..n).map(|k| doc::point(Vec2::new(at(k).rx, at(k).ry), PX)).collect();
+        let p = (0..n)
+            .map(|k| doc::point(Vec2::new(at(k).cx, at(k).cy), PX))
+            .collect();
+        let s = (0..n)
+            .map(|k| doc::point(Vec2::new(at(k).rx, at(k).ry), PX))
+            .collect();
         let o = (0..n)
             .map(|k| doc::num(if ovals[k].1 { 100.0 * at(k).alpha } else { 0.0 }, 2))
             .collect();
