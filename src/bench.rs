@@ -277,6 +277,8 @@ pub struct LottieTiming {
     pub ms: f64,
     /// The file's size in bytes.
     pub bytes: usize,
+    /// How many exports were timed.
+    pub runs: usize,
 }
 
 /// Times [`lottie_json`](crate::export::lottie_json) of every frame of `renderer`'s clip, over
@@ -296,6 +298,7 @@ pub fn time_lottie(renderer: &ClipRenderer<'_>, budget: Duration) -> Result<Lott
     }
     Ok(LottieTiming {
         frames,
+        runs: runs.len(),
         ms: median(&mut runs),
         bytes,
     })

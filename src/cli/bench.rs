@@ -176,10 +176,12 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
             "bytes": gif.bytes,
         })),
         "lottie": json!({
-            "frames": lottie.frames,
+            "frames": lottie.0.frames,
             "size": [LOTTIE_SIDE, LOTTIE_SIDE],
-            "ms": lottie.ms,
-            "bytes": lottie.bytes,
+            "ms": lottie.0.ms,
+            // CPU time of the process per export, as for the frames: what it costs a core.
+            "cpu_ms": lottie.1,
+            "bytes": lottie.0.bytes,
         }),
         "peak_rss_mb": peak_rss_mb(),
     });
@@ -376,11 +378,12 @@ fn print_text(out: &mut impl Write, r: &serde_json::Value) -> std::io::Result<()
     let l = &r["lottie"];
     writeln!(
         out,
-        "  export lottie     {:8.2} ms for {} frames at {}x{}, {:.0} KiB of JSON",
+        "  export lottie     {:8.2} ms for {} frames at {}x{} ({:.1} ms of CPU), {:.0} KiB of JSON",
         f(&l["ms"]),
         l["frames"],
         l["size"][0],
         l["size"][1],
+        f(&l["cpu_ms"]),
         f(&l["bytes"]) / 1024.0
     )?;
     match r["peak_rss_mb"].as_f64() {
@@ -398,12 +401,17 @@ fn lottie_walk(
     clip: ClipId,
     options: &SolveOptions,
     budget: Duration,
-) -> anyhow::Result<toonbend::bench::LottieTiming> {
+) -> anyhow::Result<(toonbend::bench::LottieTiming, Option<f64>)> {
     let settings = RenderSettings {
         width: LOTTIE_SIDE,
         height: LOTTIE_SIDE,
         ..RenderSettings::default()
     };
     let renderer = ClipRenderer::new(rig, clip, options, &settings)?;
-    Ok(toonbend::bench::time_lottie(&renderer, budget)?)
+    let cpu_start = cpu_seconds();
+    let timing = toonbend::bench::time_lottie(&renderer, budget)?;
+    let cpu = cpu_start
+        .zip(cpu_seconds())
+        .map(|(a, b)| 1e3 * (b - a) / timing.runs as f64);
+    Ok((timing, cpu))
 }
