@@ -125,6 +125,13 @@ fn lottie_refuses_what_other_outputs_refuse() {
         &with(&base, &["-o", &dir.display().to_string()]),
         "expected a file name ending",
     );
+    // A place where no file can be made: a failure (exit 1), as for every output.
+    if Path::new("/proc/self").exists() {
+        let o = toonbend(&with(&base, &["-o", "/proc/toonbend.json"]));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{err}");
+        assert!(err.contains("cannot create"), "{err}");
+    }
     // The Lottie flags belong to Lottie.
     let out = dir.join("svg").display().to_string();
     for flag in [

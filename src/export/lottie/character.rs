@@ -90,11 +90,8 @@ impl Frames<'_> {
                 slots.entry(slot_of(item, nth)).or_insert_with(|| vec![None; n])[f] = Some(item);
             }
         }
-        let slots: Vec<(Slot, Vec<Option<&Item>>)> = slots.into_iter().collect();
         let mut painted = Vec::with_capacity(slots.len());
-        let mut i = 0;
-        while i < slots.len() {
-            let items = &slots[i].1;
+        for items in slots.values() {
             let any = items
                 .iter()
                 .flatten()
@@ -139,7 +136,6 @@ impl Frames<'_> {
                 Item::Fade { .. } => painted.push((None, self.fade_group(items))),
                 Item::Line { .. } => painted.push((None, self.line_group(items))),
             }
-            i += 1;
         }
         // Strokes that follow one another on one rigid bone share a layer moved by its
         // transform; the strokes between them share a layer that does not move.
@@ -186,7 +182,7 @@ impl Frames<'_> {
     }
 
     /// The paths of strokes `strokes` (drawing positions) on frame `f` through their chains,
-    /// or as drawn in the rig with `on_bone`.
+    /// or as drawn in the rig (in their bone's units) when `f` is `None`.
     fn paths(
         &self,
         strokes: &std::ops::Range<usize>,
