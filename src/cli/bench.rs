@@ -129,6 +129,7 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
     let budget = Duration::from_millis(300);
     let bend = time_bend_solve(&rig, clip, &options, budget);
     let realtime = time_realtime(&rig, clip, budget);
+    let lottie = lottie_walk(&rig, clip, &options, budget)?;
     if let Some(path) = &a.dump_geometry {
         dump_geometry(path, a.force, &renderer, (0..frames).map(frame_at))?;
     }
@@ -176,6 +177,14 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
             "seconds": gif.time.as_secs_f64(),
             "bytes": gif.bytes,
         })),
+        "lottie": json!({
+            "frames": lottie.0.frames,
+            "size": [LOTTIE_SIDE, LOTTIE_SIDE],
+            "ms": lottie.0.ms,
+            // CPU time of the process per export, as for the frames: what it costs a core.
+            "cpu_ms": lottie.1,
+            "bytes": lottie.0.bytes,
+        }),
         "peak_rss_mb": peak_rss_mb(),
     });
     let mut out = std::io::stdout().lock();
@@ -371,8 +380,43 @@ fn print_text(out: &mut impl Write, r: &serde_json::Value) -> std::io::Result<()
             f(&g["bytes"]) / 1024.0
         )?;
     }
+    let l = &r["lottie"];
+    writeln!(
+        out,
+        "  export lottie     {:8.2} ms for {} frames at {}x{} ({:.1} ms of CPU), {:.0} KiB of JSON",
+        f(&l["ms"]),
+        l["frames"],
+        l["size"][0],
+        l["size"][1],
+        f(&l["cpu_ms"]),
+        f(&l["bytes"]) / 1024.0
+    )?;
     match r["peak_rss_mb"].as_f64() {
         Some(mb) => writeln!(out, "  peak memory       {mb:8.1} MB (VmHWM)"),
         None => writeln!(out, "  peak memory       not known on this system"),
     }
+}
+
+/// The side of the Lottie export timed: the walk's size in the README.
+const LOTTIE_SIDE: u32 = 512;
+
+/// One cycle of the clip exported as Lottie at 512x512 (`export --format lottie`), timed.
+fn lottie_walk(
+    rig: &Rig,
+    clip: ClipId,
+    options: &SolveOptions,
+    budget: Duration,
+) -> anyhow::Result<(toonbend::bench::LottieTiming, Option<f64>)> {
+    let settings = RenderSettings {
+        width: LOTTIE_SIDE,
+        height: LOTTIE_SIDE,
+        ..RenderSettings::default()
+    };
+    let renderer = ClipRenderer::new(rig, clip, options, &settings)?;
+    let cpu_start = cpu_seconds();
+    let timing = toonbend::bench::time_lottie(&renderer, budget)?;
+    let cpu = cpu_start
+        .zip(cpu_seconds())
+        .map(|(a, b)| 1e3 * (b - a) / timing.runs as f64);
+    Ok((timing, cpu))
 }
