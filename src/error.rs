@@ -37,6 +37,16 @@ pub enum RigError {
     Limit(LimitExceeded),
 }
 
+impl RigError {
+    /// The message with the file's name before each line, as the command line prints it and
+    /// the C and Python bindings report it: `walker.json: bones[3].length: ...`.
+    #[must_use]
+    pub fn in_file(&self, file: &str) -> String {
+        let lines: Vec<String> = self.to_string().lines().map(|l| format!("{file}: {l}")).collect();
+        lines.join("\n")
+    }
+}
+
 /// How many semantic problems one error lists before it only counts the rest.
 pub const MAX_LISTED_ISSUES: usize = 20;
 

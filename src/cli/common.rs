@@ -69,10 +69,7 @@ pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
     } else {
         read_rig_file(path, &shown, &limits)?
     };
-    Rig::from_slice(&bytes, &limits).map_err(|e| {
-        let lines: Vec<String> = e.to_string().lines().map(|l| format!("{shown}: {l}")).collect();
-        bad_input(lines.join("\n"))
-    })
+    Rig::from_slice(&bytes, &limits).map_err(|e| bad_input(e.in_file(&shown)))
 }
 
 /// The bytes of a regular file of at most `max_file_bytes`, read without trusting its size.
