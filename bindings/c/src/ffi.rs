@@ -108,7 +108,11 @@ pub(crate) unsafe fn free<T>(handle: *mut T) {
 
 /// Before `out` is written: NULL is refused early, so that no work is done for nothing.
 pub(crate) fn given<T>(ptr: *const T, what: &str) -> Result<(), Failure> {
-    if ptr.is_null() { Err(Failure::null(what)) } else { Ok(()) }
+    if ptr.is_null() {
+        Err(Failure::null(what))
+    } else {
+        Ok(())
+    }
 }
 
 fn aligned<T>(ptr: *const T, what: &str) -> Result<(), Failure> {

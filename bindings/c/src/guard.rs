@@ -65,7 +65,10 @@ pub(crate) fn status(call: impl FnOnce() -> Result<(), Failure>) -> ToonbendStat
         Ok(Err(failure)) => failure,
         Err(panic) => Failure {
             code: TOONBEND_ERROR_PANIC,
-            message: format!("internal error, caught at the C boundary: {}", panic_text(&*panic)),
+            message: format!(
+                "internal error, caught at the C boundary: {}",
+                panic_text(&*panic)
+            ),
         },
     };
     remember(&failure.message);
@@ -75,7 +78,10 @@ pub(crate) fn status(call: impl FnOnce() -> Result<(), Failure>) -> ToonbendStat
 /// Runs a call that cannot fail but for a panic, returning `fallback` if it panics.
 pub(crate) fn value<T>(fallback: T, call: impl FnOnce() -> T) -> T {
     catch_unwind(AssertUnwindSafe(call)).unwrap_or_else(|panic| {
-        remember(&format!("internal error, caught at the C boundary: {}", panic_text(&*panic)));
+        remember(&format!(
+            "internal error, caught at the C boundary: {}",
+            panic_text(&*panic)
+        ));
         fallback
     })
 }

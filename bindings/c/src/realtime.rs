@@ -167,7 +167,10 @@ pub unsafe extern "C" fn toonbend_bender_update_joints(
         if joints.len() % 2 != 0 {
             return Err(toonbend_embed::Error::new(
                 toonbend_embed::ErrorKind::Buffer,
-                format!("joints: expected 2 points per bone (start, end), found {}", joints.len()),
+                format!(
+                    "joints: expected 2 points per bone (start, end), found {}",
+                    joints.len()
+                ),
             )
             .into());
         }

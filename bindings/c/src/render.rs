@@ -52,7 +52,9 @@ fn draw(
 ) -> Result<(), guard::Failure> {
     let options = words.solve_options()?;
     let clip = toonbend_embed::rig::clip_at(&r.rig, clip)?;
-    Ok(toonbend_embed::render::render_frame(&r.rig, clip, &options, frame, size, rgba)?)
+    Ok(toonbend_embed::render::render_frame(
+        &r.rig, clip, &options, frame, size, rgba,
+    )?)
 }
 
 #[cfg(not(feature = "render"))]

@@ -42,7 +42,10 @@ impl ToonbendRig {
 /// # Safety
 /// `path` is NULL or a NUL-terminated string; `out` is NULL or points to a writable pointer.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn toonbend_rig_load_path(path: *const c_char, out: *mut *mut ToonbendRig) -> ToonbendStatus {
+pub unsafe extern "C" fn toonbend_rig_load_path(
+    path: *const c_char,
+    out: *mut *mut ToonbendRig,
+) -> ToonbendStatus {
     guard::status(|| {
         // SAFETY: the caller's promises, passed on.
         let path = unsafe { ffi::text(path, "path") }?;
@@ -245,9 +248,16 @@ pub unsafe extern "C" fn toonbend_rig_sample(
         let r = unsafe { ffi::reference(rig, "rig") }?;
         // SAFETY: as above.
         let out = unsafe { ffi::slice_mut(pose, bones, "pose") }?;
-        toonbend_embed::Error::check_len("pose", r.rig.bones().len(), out.len(), "bones (every bone of the rig)")?;
+        toonbend_embed::Error::check_len(
+            "pose",
+            r.rig.bones().len(),
+            out.len(),
+            "bones (every bone of the rig)",
+        )?;
         if !frame.is_finite() {
-            return Err(Failure::argument(format!("frame must be a finite number, found {frame}")));
+            return Err(Failure::argument(format!(
+                "frame must be a finite number, found {frame}"
+            )));
         }
         let clip = rig::clip_at(&r.rig, clip)?;
         SAMPLED.with_borrow_mut(|sampled| {

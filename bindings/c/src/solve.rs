@@ -29,7 +29,10 @@ pub(crate) unsafe fn read_options<'a>(options: *const ToonbendOptions) -> Result
     }
     // SAFETY: the caller's promise, passed on.
     let o = unsafe { ffi::reference(options, "options") }?;
-    let known = TOONBEND_OPTIONS_CAUSAL | TOONBEND_OPTIONS_STRAIGHT | TOONBEND_OPTIONS_SBEND | TOONBEND_OPTIONS_BEND_TORSO;
+    let known = TOONBEND_OPTIONS_CAUSAL
+        | TOONBEND_OPTIONS_STRAIGHT
+        | TOONBEND_OPTIONS_SBEND
+        | TOONBEND_OPTIONS_BEND_TORSO;
     if o.flags & !known != 0 {
         return Err(Failure::argument(format!(
             "options.flags: unknown flags 0x{:x}",
@@ -101,7 +104,9 @@ pub unsafe extern "C" fn toonbend_bends_free(bends: *mut ToonbendBends) {
 unsafe fn with_bends<T>(bends: *const ToonbendBends, fallback: T, read: impl FnOnce(&SolvedClip) -> T) -> T {
     guard::value(None, || {
         // SAFETY: the caller's promise, passed on.
-        unsafe { ffi::reference(bends, "bends") }.ok().map(|b| read(&b.solved))
+        unsafe { ffi::reference(bends, "bends") }
+            .ok()
+            .map(|b| read(&b.solved))
     })
     .unwrap_or(fallback)
 }
@@ -133,7 +138,11 @@ pub unsafe extern "C" fn toonbend_bends_bone_count(bends: *const ToonbendBends) 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn toonbend_bends_bone(bends: *const ToonbendBends, column: usize) -> usize {
     // SAFETY: the caller's promise, passed on.
-    unsafe { with_bends(bends, usize::MAX, |s| s.bones().get(column).map_or(usize::MAX, |b| b.index())) }
+    unsafe {
+        with_bends(bends, usize::MAX, |s| {
+            s.bones().get(column).map_or(usize::MAX, |b| b.index())
+        })
+    }
 }
 
 /// Copies every bend (radians, + toward the bone's front) into `out`: `frames x bone_count`
@@ -142,7 +151,11 @@ pub unsafe extern "C" fn toonbend_bends_bone(bends: *const ToonbendBends, column
 /// # Safety
 /// `bends` is NULL or live bends; `out` NULL or points to `len` writable floats.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn toonbend_bends_copy(bends: *const ToonbendBends, out: *mut f32, len: usize) -> ToonbendStatus {
+pub unsafe extern "C" fn toonbend_bends_copy(
+    bends: *const ToonbendBends,
+    out: *mut f32,
+    len: usize,
+) -> ToonbendStatus {
     guard::status(|| {
         // SAFETY: the caller's promises, passed on.
         let (b, out) = unsafe { (ffi::reference(bends, "bends")?, ffi::slice_mut(out, len, "out")?) };

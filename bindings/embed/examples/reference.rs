@@ -9,8 +9,12 @@ use std::path::PathBuf;
 fn main() -> std::io::Result<()> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
     let mut args = std::env::args_os().skip(1);
-    let rig = args.next().map_or_else(|| root.join("examples/walk_cycle/walker.json"), PathBuf::from);
-    let dir = args.next().map_or_else(|| root.join("target/toonbend-reference"), PathBuf::from);
+    let rig = args
+        .next()
+        .map_or_else(|| root.join("examples/walk_cycle/walker.json"), PathBuf::from);
+    let dir = args
+        .next()
+        .map_or_else(|| root.join("target/toonbend-reference"), PathBuf::from);
     toonbend_embed::reference::write(&rig, &dir)?;
     println!("{}", dir.display());
     Ok(())

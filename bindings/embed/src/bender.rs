@@ -92,7 +92,12 @@ impl Bender {
     }
 
     fn check(&self, bones: usize, bends: usize) -> Result<()> {
-        Error::check_len("pose", self.rig.bones().len(), bones, "bones (every bone of the rig)")?;
+        Error::check_len(
+            "pose",
+            self.rig.bones().len(),
+            bones,
+            "bones (every bone of the rig)",
+        )?;
         if bends != 0 {
             Error::check_len("bends", self.bones().len(), bends, "floats (the bendable bones)")?;
         }

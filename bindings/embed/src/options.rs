@@ -75,9 +75,7 @@ impl OptionWords<'_> {
             Some(w) => word::<Smoothing>(w)?,
             None => RealtimeOptions::default().smoothing,
         };
-        smoothing
-            .causal()
-            .map_err(|e| Error::argument(e.to_string()))?;
+        smoothing.causal().map_err(|e| Error::argument(e.to_string()))?;
         Ok(RealtimeOptions {
             smoothing,
             tuning: self.tuning()?,
@@ -86,11 +84,21 @@ impl OptionWords<'_> {
 
     /// The bend settings replaced, each checked against its range.
     fn tuning(&self) -> Result<BendTuning> {
-        let b_max = checked(self.b_max, "b_max", "radians from 0 to pi", |b| (0.0..=PI).contains(&b))?;
-        let v_max = checked(self.v_max, "v_max", "a speed above 0 (rig units per second)", |v| v > 0.0)?;
-        let hyper_blend = checked(self.hyper_blend, "hyper_blend", "radians above 0, at most pi / 2", |h| {
-            h > 0.0 && h <= 0.5 * PI
+        let b_max = checked(self.b_max, "b_max", "radians from 0 to pi", |b| {
+            (0.0..=PI).contains(&b)
         })?;
+        let v_max = checked(
+            self.v_max,
+            "v_max",
+            "a speed above 0 (rig units per second)",
+            |v| v > 0.0,
+        )?;
+        let hyper_blend = checked(
+            self.hyper_blend,
+            "hyper_blend",
+            "radians above 0, at most pi / 2",
+            |h| h > 0.0 && h <= 0.5 * PI,
+        )?;
         Ok(BendTuning {
             b_max,
             v_max,
@@ -104,9 +112,9 @@ impl OptionWords<'_> {
 /// `value` when it is finite and `ok`, else an error saying what `name` expects.
 fn checked(value: Option<f32>, name: &str, expected: &str, ok: impl Fn(f32) -> bool) -> Result<Option<f32>> {
     match value {
-        Some(v) if !(v.is_finite() && ok(v)) => Err(Error::argument(format!(
-            "{name}: expected {expected}, found {v}"
-        ))),
+        Some(v) if !(v.is_finite() && ok(v)) => {
+            Err(Error::argument(format!("{name}: expected {expected}, found {v}")))
+        }
         v => Ok(v),
     }
 }
@@ -134,29 +142,65 @@ mod tests {
         assert_eq!(options.tuning.curve, Some(Curve::Sin2));
         assert_eq!(options.tuning.motion_space, Some(MotionSpace::Root));
         assert_eq!(options.tuning.b_max, Some(0.5));
-        assert_eq!(OptionWords::default().solve_options().unwrap(), SolveOptions::default());
+        assert_eq!(
+            OptionWords::default().solve_options().unwrap(),
+            SolveOptions::default()
+        );
     }
 
     #[test]
     fn bad_words_and_numbers_are_refused_with_what_is_accepted() {
         let err = |w: OptionWords| w.solve_options().unwrap_err().message;
         assert_eq!(
-            err(OptionWords { smoothing: Some("wobbly"), ..OptionWords::default() }),
+            err(OptionWords {
+                smoothing: Some("wobbly"),
+                ..OptionWords::default()
+            }),
             "unknown smoothing \"wobbly\"; possible values: none, paper, gaussian, spring"
         );
         assert_eq!(
-            err(OptionWords { b_max: Some(4.0), ..OptionWords::default() }),
+            err(OptionWords {
+                b_max: Some(4.0),
+                ..OptionWords::default()
+            }),
             "b_max: expected radians from 0 to pi, found 4"
         );
-        assert!(err(OptionWords { v_max: Some(f32::NAN), ..OptionWords::default() }).starts_with("v_max"));
+        assert!(
+            err(OptionWords {
+                v_max: Some(f32::NAN),
+                ..OptionWords::default()
+            })
+            .starts_with("v_max")
+        );
     }
 
     #[test]
     fn the_bender_refuses_what_looks_ahead_and_what_only_a_clip_takes() {
-        let gaussian = OptionWords { smoothing: Some("gaussian"), ..OptionWords::default() };
-        assert!(gaussian.realtime_options().unwrap_err().message.contains("cannot run tick by tick"));
-        let causal = OptionWords { causal: true, ..OptionWords::default() };
-        assert!(causal.realtime_options().unwrap_err().message.starts_with("causal"));
-        assert_eq!(OptionWords::default().realtime_options().unwrap(), RealtimeOptions::default());
+        let gaussian = OptionWords {
+            smoothing: Some("gaussian"),
+            ..OptionWords::default()
+        };
+        assert!(
+            gaussian
+                .realtime_options()
+                .unwrap_err()
+                .message
+                .contains("cannot run tick by tick")
+        );
+        let causal = OptionWords {
+            causal: true,
+            ..OptionWords::default()
+        };
+        assert!(
+            causal
+                .realtime_options()
+                .unwrap_err()
+                .message
+                .starts_with("causal")
+        );
+        assert_eq!(
+            OptionWords::default().realtime_options().unwrap(),
+            RealtimeOptions::default()
+        );
     }
 }

@@ -99,7 +99,10 @@ pub fn write(rig: &Path, dir: &Path) -> io::Result<()> {
     };
     let walk = ClipBends::solve(&rig, clip, &SolveOptions::default());
     put("walk.f32", &table(&walk))?;
-    put("walk_options.f32", &table(&ClipBends::solve(&rig, clip, &SOLVE_OPTIONS)))?;
+    put(
+        "walk_options.f32",
+        &table(&ClipBends::solve(&rig, clip, &SOLVE_OPTIONS)),
+    )?;
 
     let pose = sample(&rig, Some(clip), POSE_FRAME);
     let cells: Vec<f32> = pose
@@ -137,14 +140,18 @@ pub fn write(rig: &Path, dir: &Path) -> io::Result<()> {
     };
     put("ticks_deform.f32", &through(by_pose.deformers(&rig)))?;
     let framed = sample(&rig, Some(clip), DEFORM_FRAME as f32);
-    put("clip_deform.f32", &through(&walk.deformers(&rig, &framed, DEFORM_FRAME)))?;
+    put(
+        "clip_deform.f32",
+        &through(&walk.deformers(&rig, &framed, DEFORM_FRAME)),
+    )?;
 
     let settings = RenderSettings {
         width: RENDER_SIZE.0,
         height: RENDER_SIZE.1,
         ..RenderSettings::default()
     };
-    let renderer = ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).expect("the walker renders");
+    let renderer =
+        ClipRenderer::new(&rig, clip, &SolveOptions::default(), &settings).expect("the walker renders");
     let pixmap = renderer.frame_pixmap(RENDER_FRAME).expect("the frame renders");
     std::fs::write(dir.join("frame.rgba"), pixmap.data())
 }

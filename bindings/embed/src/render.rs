@@ -44,9 +44,9 @@ pub fn render_frame(
 
 fn render_error(e: RenderError) -> Error {
     let kind = match e {
-        RenderError::BadSize { .. } | RenderError::BadSetting { .. } | RenderError::FrameOutOfRange { .. } => {
-            ErrorKind::Argument
-        }
+        RenderError::BadSize { .. }
+        | RenderError::BadSetting { .. }
+        | RenderError::FrameOutOfRange { .. } => ErrorKind::Argument,
         _ => ErrorKind::Render,
     };
     Error::new(kind, e.to_string())
@@ -72,7 +72,10 @@ pub struct StrokeRun {
 /// render error for path data that does not parse.
 pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32) -> Result<Vec<StrokeRun>> {
     let stroke = rig.strokes().get(index).ok_or_else(|| {
-        Error::argument(format!("stroke {index}: the rig has {} strokes", rig.strokes().len()))
+        Error::argument(format!(
+            "stroke {index}: the rig has {} strokes",
+            rig.strokes().len()
+        ))
     })?;
     if !(tolerance.is_finite() && tolerance > 0.0) {
         return Err(Error::argument(format!(

@@ -74,9 +74,10 @@ pub fn clip_named(rig: &Rig, name: Option<&str>) -> Result<ClipId> {
 /// # Errors
 /// [`ErrorKind::Argument`] past the last clip.
 pub fn clip_at(rig: &Rig, index: usize) -> Result<ClipId> {
-    let name = rig.clips().get(index).map(|c| c.name()).ok_or_else(|| {
-        Error::argument(format!("clip {index}: the rig has {} clips", rig.clips().len()))
-    })?;
+    let name =
+        rig.clips().get(index).map(|c| c.name()).ok_or_else(|| {
+            Error::argument(format!("clip {index}: the rig has {} clips", rig.clips().len()))
+        })?;
     rig.clip_id(name)
         .ok_or_else(|| Error::argument(format!("clip {index} has no id")))
 }
@@ -95,9 +96,9 @@ pub fn bone_named(rig: &Rig, name: &str) -> Result<BoneId> {
 /// # Errors
 /// [`ErrorKind::Argument`] past the last bone.
 pub fn bone_at(rig: &Rig, index: usize) -> Result<BoneId> {
-    rig.bone_ids().nth(index).ok_or_else(|| {
-        Error::argument(format!("bone {index}: the rig has {} bones", rig.bones().len()))
-    })
+    rig.bone_ids()
+        .nth(index)
+        .ok_or_else(|| Error::argument(format!("bone {index}: the rig has {} bones", rig.bones().len())))
 }
 
 /// "unknown clip "wlak" (did you mean "walk"?); the rig has walk, run".

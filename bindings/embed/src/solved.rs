@@ -54,7 +54,12 @@ impl SolvedClip {
     /// A buffer error unless `out` holds `frames x bones` floats.
     pub fn copy_into(&self, out: &mut [f32]) -> Result<()> {
         let columns = self.bones().len();
-        Error::check_len("bends", self.frames() * columns, out.len(), "floats (frames x bendable bones)")?;
+        Error::check_len(
+            "bends",
+            self.frames() * columns,
+            out.len(),
+            "floats (frames x bendable bones)",
+        )?;
         if columns == 0 {
             return Ok(());
         }
@@ -91,8 +96,18 @@ impl SolvedClip {
 /// # Errors
 /// A buffer error unless `world` is as long as `local`; an argument error when there is no
 /// deformer for `bone` (before a bender's first tick).
-pub(crate) fn map_points(deformers: &[BoneDeform], bone: BoneId, local: &[Vec2], world: &mut [Vec2]) -> Result<()> {
-    Error::check_len("world points", local.len(), world.len(), "points (as many as the local points)")?;
+pub(crate) fn map_points(
+    deformers: &[BoneDeform],
+    bone: BoneId,
+    local: &[Vec2],
+    world: &mut [Vec2],
+) -> Result<()> {
+    Error::check_len(
+        "world points",
+        local.len(),
+        world.len(),
+        "points (as many as the local points)",
+    )?;
     let d = deformers
         .get(bone.index())
         .ok_or_else(|| Error::argument("no pose yet: update the bender before deforming"))?;
