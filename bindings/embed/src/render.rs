@@ -65,12 +65,13 @@ pub struct StrokeRun {
 /// The path of stroke `index` of [`Rig::strokes`], flattened to `tolerance` (rig units) in its
 /// local frame, each point given to the bone of its chain that carries it as the renderer
 /// gives it: x runs along the chain's setup lengths, and a point belongs to the last bone
-/// starting at or before its x.
+/// starting at or before its x. With `spacing`, every line is cut into pieces at most that
+/// long (rig units), so that a straight limb has points to bend.
 ///
 /// # Errors
-/// An argument error for an index past the last stroke or a tolerance that is not above 0; a
-/// render error for path data that does not parse.
-pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32) -> Result<Vec<StrokeRun>> {
+/// An argument error for an index past the last stroke or a tolerance or spacing that is not
+/// above 0; a render error for path data that does not parse.
+pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32, spacing: Option<f32>) -> Result<Vec<StrokeRun>> {
     let stroke = rig.strokes().get(index).ok_or_else(|| {
         Error::argument(format!(
             "stroke {index}: the rig has {} strokes",
@@ -81,6 +82,11 @@ pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32) -> Result<Vec<Stroke
         return Err(Error::argument(format!(
             "tolerance: expected rig units above 0, found {tolerance}"
         )));
+    }
+    if let Some(step) = spacing
+        && !(step.is_finite() && step > 0.0)
+    {
+        return Err(Error::argument(format!("spacing: expected rig units above 0, found {step}")));
     }
     let path = toonbend::geom::parse_path(stroke.path_data(), usize::MAX)
         .map_err(|e| Error::new(ErrorKind::Render, format!("stroke \"{}\": {e}", stroke.name())))?;
@@ -101,6 +107,8 @@ pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32) -> Result<Vec<Stroke
         let k = starts[1..].partition_point(|&s| s <= x);
         (bones[k], Vec2::new(x - starts[k], y))
     };
+    // Where a chain bone starts along the chain's x: a point's chain x from its bone-local x.
+    let start_of = |b: BoneId| bones.iter().position(|&c| c == b).map_or(0.0, |k| starts[k]);
     let mut runs: Vec<StrokeRun> = Vec::new();
     kurbo::flatten(path.iter(), f64::from(tolerance), |el| match el {
         PathEl::MoveTo(p) => runs.push(StrokeRun {
@@ -109,7 +117,13 @@ pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32) -> Result<Vec<Stroke
         }),
         PathEl::LineTo(p) => {
             if let Some(run) = runs.last_mut() {
-                run.points.push(place(p.x, p.y));
+                let from = run.points.last().map_or(Vec2::ZERO, |&(b, q)| q + Vec2::new(start_of(b), 0.0));
+                let to = Vec2::new(p.x as f32, p.y as f32);
+                let pieces = spacing.map_or(1, |step| ((to - from).length() / step).ceil().max(1.0) as usize);
+                for k in 1..=pieces {
+                    let at = from.lerp(to, k as f32 / pieces as f32);
+                    run.points.push(place(f64::from(at.x), f64::from(at.y)));
+                }
             }
         }
         PathEl::ClosePath => {
