@@ -7,7 +7,10 @@
 use std::time::Duration;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/walk_cycle/walker.json");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/walk_cycle/walker.json"
+    );
     let rig = toonbend::Rig::from_json(&std::fs::read_to_string(path)?)?;
     let clip = rig.clip_id("walk").ok_or("the walker has a walk")?;
     let mut best = f64::INFINITY;

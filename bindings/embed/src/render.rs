@@ -86,7 +86,9 @@ pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32, spacing: Option<f32>
     if let Some(step) = spacing
         && !(step.is_finite() && step > 0.0)
     {
-        return Err(Error::argument(format!("spacing: expected rig units above 0, found {step}")));
+        return Err(Error::argument(format!(
+            "spacing: expected rig units above 0, found {step}"
+        )));
     }
     let path = toonbend::geom::parse_path(stroke.path_data(), usize::MAX)
         .map_err(|e| Error::new(ErrorKind::Render, format!("stroke \"{}\": {e}", stroke.name())))?;
@@ -117,7 +119,10 @@ pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32, spacing: Option<f32>
         }),
         PathEl::LineTo(p) => {
             if let Some(run) = runs.last_mut() {
-                let from = run.points.last().map_or(Vec2::ZERO, |&(b, q)| q + Vec2::new(start_of(b), 0.0));
+                let from = run
+                    .points
+                    .last()
+                    .map_or(Vec2::ZERO, |&(b, q)| q + Vec2::new(start_of(b), 0.0));
                 let to = Vec2::new(p.x as f32, p.y as f32);
                 let pieces = spacing.map_or(1, |step| ((to - from).length() / step).ceil().max(1.0) as usize);
                 for k in 1..=pieces {

@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use toonbend_embed::Bender;
 
-use crate::convert::{floats_in, floats_out, points_in, points_out};
+use crate::convert::{floats_in, list_out, points_in, points_out};
 use crate::options::Options;
 use crate::raise;
 use crate::rig::{PyPose, PyRig, bone_arg};
@@ -30,7 +30,10 @@ impl PyRealtimeBender {
     #[new]
     #[pyo3(signature = (rig, **options))]
     fn new(rig: &PyRig, options: Option<&Bound<'_, PyDict>>) -> PyResult<PyRealtimeBender> {
-        let options = Options::read(options)?.words().realtime_options().map_err(raise)?;
+        let options = Options::read(options)?
+            .words()
+            .realtime_options()
+            .map_err(raise)?;
         let bender = Bender::new(rig.rig.clone(), options).map_err(raise)?;
         let bones = rig.rig.bones().len();
         Ok(PyRealtimeBender {
@@ -45,7 +48,11 @@ impl PyRealtimeBender {
     #[getter]
     fn bones(&self) -> Vec<String> {
         let rig = self.bender.rig();
-        self.bender.bones().iter().map(|&b| rig.bone(b).name().to_string()).collect()
+        self.bender
+            .bones()
+            .iter()
+            .map(|&b| rig.bone(b).name().to_string())
+            .collect()
     }
 
     /// Ticks between a pose and its bends: 1 with `"paper"` smoothing, else 0.
@@ -56,8 +63,8 @@ impl PyRealtimeBender {
 
     /// A tick, `dt` seconds after the last (`dt <= 0` measures no motion): `pose` is a `Pose`
     /// (`Rig.sample`), or every bone's start and end joint (`(bones, 2, 2)`, as an array or
-    /// nested sequences). Returns the bends, radians, one per bendable bone: a float32 array,
-    /// or a list.
+    /// nested sequences). Returns the bends, radians, one per bendable bone, as a list of
+    /// floats (a list, not a numpy array: making an array would cost more than the tick).
     fn update(&mut self, py: Python<'_>, pose: &Bound<'_, PyAny>, dt: f32) -> PyResult<Py<PyAny>> {
         if let Ok(pose) = pose.extract::<PyRef<'_, PyPose>>() {
             self.bender
@@ -82,7 +89,7 @@ impl PyRealtimeBender {
                 .update_joints(&self.joints, dt, &mut self.bends)
                 .map_err(raise)?;
         }
-        floats_out(py, &self.bends, &[self.bends.len()])
+        list_out(py, &self.bends)
     }
 
     /// Forgets the past: the next tick is a first one. For a cut or a teleport.
@@ -93,7 +100,12 @@ impl PyRealtimeBender {
     /// Bone-local points of `bone` (name or index) to world through its arc as of the last
     /// bends: an `(n, 2)` float32 array, or a list of `[x, y]`. `ValueError` before the first
     /// tick.
-    fn deform(&mut self, py: Python<'_>, bone: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+    fn deform(
+        &mut self,
+        py: Python<'_>,
+        bone: &Bound<'_, PyAny>,
+        points: &Bound<'_, PyAny>,
+    ) -> PyResult<Py<PyAny>> {
         let bone = bone_arg(self.bender.rig(), bone)?;
         let local = points_in(points, &mut self.numbers)?;
         let mut world = vec![Vec2::ZERO; local.len()];

@@ -26,7 +26,11 @@ impl PyClipBends {
     #[getter]
     fn bones(&self) -> Vec<String> {
         let rig = self.solved.rig();
-        self.solved.bones().iter().map(|&b| rig.bone(b).name().to_string()).collect()
+        self.solved
+            .bones()
+            .iter()
+            .map(|&b| rig.bone(b).name().to_string())
+            .collect()
     }
 
     /// Every drawn bend, radians: a float32 array `(frames, len(bones))`, or a list of rows.
@@ -39,11 +43,19 @@ impl PyClipBends {
     /// Bone-local points of `bone` (name or index; x along the bone from its start joint, y
     /// across, setup units) to world on `frame`, bent as the renderer bends them: an `(n, 2)`
     /// float32 array, or a list of `[x, y]`.
-    fn deform(&self, py: Python<'_>, frame: usize, bone: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+    fn deform(
+        &self,
+        py: Python<'_>,
+        frame: usize,
+        bone: &Bound<'_, PyAny>,
+        points: &Bound<'_, PyAny>,
+    ) -> PyResult<Py<PyAny>> {
         let bone = bone_arg(self.solved.rig(), bone)?;
         let local = points_in(points, &mut Vec::new())?;
         let mut world = vec![Vec2::ZERO; local.len()];
-        self.solved.deform(frame, bone, &local, &mut world).map_err(raise)?;
+        self.solved
+            .deform(frame, bone, &local, &mut world)
+            .map_err(raise)?;
         points_out(py, &world)
     }
 

@@ -5,26 +5,47 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use glam::Vec2;
 use pyo3::exceptions::PyValueError;
+use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyByteArray, PyBytes, PyList};
+use pyo3::types::{PyByteArray, PyBytes, PyFloat, PyInt, PyList, PyTuple};
 
-static NUMPY: PyOnceLock<Option<Py<PyModule>>> = PyOnceLock::new();
+static NUMPY: PyOnceLock<Option<Numpy>> = PyOnceLock::new();
 static NUMPY_ENABLED: AtomicBool = AtomicBool::new(true);
 
 pub(crate) fn use_numpy(enabled: bool) {
     NUMPY_ENABLED.store(enabled, Ordering::Relaxed);
 }
 
+/// What the module calls of numpy, looked up once.
+struct Numpy {
+    frombuffer: Py<PyAny>,
+    float32: Py<PyAny>,
+    uint8: Py<PyAny>,
+}
+
 /// numpy, if it imports (looked for once) and is not switched off.
-fn numpy(py: Python<'_>) -> Option<&Bound<'_, PyModule>> {
+fn numpy(py: Python<'_>) -> Option<&Numpy> {
     if !NUMPY_ENABLED.load(Ordering::Relaxed) {
         return None;
     }
     NUMPY
-        .get_or_init(py, || py.import("numpy").ok().map(Bound::unbind))
+        .get_or_init(py, || {
+            let np = py.import("numpy").ok()?;
+            let get = |name: &str| np.getattr(name).ok().map(Bound::unbind);
+            Some(Numpy {
+                frombuffer: get("frombuffer")?,
+                float32: get("float32")?,
+                uint8: get("uint8")?,
+            })
+        })
         .as_ref()
-        .map(|m| m.bind(py))
+}
+
+/// `values` as a list of floats: cheaper than a numpy array for a handful of values (a
+/// tick's bends), where making the array would cost more than the tick.
+pub(crate) fn list_out(py: Python<'_>, values: &[f32]) -> PyResult<Py<PyAny>> {
+    Ok(PyList::new(py, values)?.into_any().unbind())
 }
 
 /// `values` as a float32 array of `shape` (numpy), or nested lists of floats.
@@ -36,8 +57,13 @@ pub(crate) fn floats_out(py: Python<'_>, values: &[f32], shape: &[usize]) -> PyR
             }
             Ok(())
         })?;
-        let array = np.call_method1("frombuffer", (bytes, np.getattr("float32")?))?;
-        return Ok(array.call_method1("reshape", (shape.to_vec(),))?.unbind());
+        let array = np.frombuffer.bind(py).call1((bytes, np.float32.bind(py)))?;
+        if shape.len() == 1 {
+            return Ok(array.unbind());
+        }
+        return Ok(array
+            .call_method1(intern!(py, "reshape"), (shape.to_vec(),))?
+            .unbind());
     }
     nested(py, values, shape)
 }
@@ -61,7 +87,7 @@ fn nested(py: Python<'_>, values: &[f32], shape: &[usize]) -> PyResult<Py<PyAny>
 pub(crate) fn pixels_out(py: Python<'_>, rgba: &[u8], (width, height): (u32, u32)) -> PyResult<Py<PyAny>> {
     if let Some(np) = numpy(py) {
         let bytes = PyByteArray::new(py, rgba);
-        let array = np.call_method1("frombuffer", (bytes, np.getattr("uint8")?))?;
+        let array = np.frombuffer.bind(py).call1((bytes, np.uint8.bind(py)))?;
         let shape = (height as usize, width as usize, 4usize);
         return Ok(array.call_method1("reshape", (shape,))?.unbind());
     }
@@ -69,23 +95,57 @@ pub(crate) fn pixels_out(py: Python<'_>, rgba: &[u8], (width, height): (u32, u32
 }
 
 /// Every number of `values`, flattened, as f32, appended to `out`: a numpy array (any shape,
-/// any real dtype) or nested sequences of numbers.
+/// any real dtype) or nested lists and tuples of numbers. Lists and floats are tried first,
+/// and a float32 or float64 array is read from its bytes, since a tick reads this every call.
 pub(crate) fn floats_in(values: &Bound<'_, PyAny>, out: &mut Vec<f32>) -> PyResult<()> {
-    if values.hasattr("dtype")? && values.hasattr("tobytes")? {
-        let py = values.py();
-        let np = py.import("numpy")?;
-        let contiguous = np.call_method1("ascontiguousarray", (values, "<f4"))?;
-        let bytes = contiguous.call_method0("tobytes")?;
-        let bytes = bytes.cast::<PyBytes>()?.as_bytes();
-        out.extend(
-            bytes
-                .chunks_exact(4)
-                .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])),
-        );
+    if let Ok(list) = values.cast::<PyList>() {
+        return list.iter().try_for_each(|item| floats_in(&item, out));
+    }
+    if let Ok(tuple) = values.cast::<PyTuple>() {
+        return tuple.iter().try_for_each(|item| floats_in(&item, out));
+    }
+    if let Ok(number) = values.cast::<PyFloat>() {
+        out.push(number.value() as f32);
         return Ok(());
     }
-    if let Ok(v) = values.extract::<f64>() {
-        out.push(v as f32);
+    if let Ok(number) = values.cast::<PyInt>() {
+        out.push(number.extract::<f64>()? as f32);
+        return Ok(());
+    }
+    let py = values.py();
+    if let Ok(dtype) = values.getattr(intern!(py, "dtype")) {
+        // The dtype's name with its byte order, as "<f4": native float32 and float64 are read
+        // from their bytes, anything else converted to float32 first.
+        let (f32_name, f64_name) = if cfg!(target_endian = "little") {
+            (intern!(py, "<f4"), intern!(py, "<f8"))
+        } else {
+            (intern!(py, ">f4"), intern!(py, ">f8"))
+        };
+        let name = dtype.getattr(intern!(py, "str"))?;
+        let (array, wide) = if name.eq(f32_name)? {
+            (values.clone(), false)
+        } else if name.eq(f64_name)? {
+            (values.clone(), true)
+        } else {
+            let np = py.import("numpy")?;
+            (np.call_method1("ascontiguousarray", (values, f32_name))?, false)
+        };
+        // `tobytes` writes the elements in C order whatever the array's strides.
+        let bytes = array.call_method0(intern!(py, "tobytes"))?;
+        let bytes = bytes.cast::<PyBytes>()?.as_bytes();
+        if wide {
+            out.extend(
+                bytes
+                    .chunks_exact(8)
+                    .map(|c| f64::from_ne_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]) as f32),
+            );
+        } else {
+            out.extend(
+                bytes
+                    .chunks_exact(4)
+                    .map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]])),
+            );
+        }
         return Ok(());
     }
     for item in values.try_iter()? {

@@ -50,7 +50,9 @@ impl Options {
             let typed = |what: &str| PyTypeError::new_err(format!("option '{key}' must be {what}"));
             match at {
                 0..=2 => o.numbers[at] = Some(value.extract::<f32>().map_err(|_| typed("a number"))?),
-                3..=5 => o.words[at - 3] = Some(value.extract::<String>().map_err(|_| typed("a word (str)"))?),
+                3..=5 => {
+                    o.words[at - 3] = Some(value.extract::<String>().map_err(|_| typed("a word (str)"))?)
+                }
                 _ => o.flags[at - 6] = value.is_truthy()?,
             }
         }

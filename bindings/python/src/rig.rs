@@ -60,7 +60,9 @@ impl PyRig {
             Err(_) => data.extract::<Vec<u8>>()?,
         };
         let loaded = rig::load_bytes(&bytes, name, &Limits::default()).map_err(raise)?;
-        Ok(PyRig { rig: Arc::new(loaded) })
+        Ok(PyRig {
+            rig: Arc::new(loaded),
+        })
     }
 
     /// The rig's name, if it has one.
@@ -90,7 +92,11 @@ impl PyRig {
     /// Each bone's parent's index in `bones`, or None for a root.
     #[getter]
     fn parents(&self) -> Vec<Option<usize>> {
-        self.rig.bones().iter().map(|b| b.parent().map(BoneId::index)).collect()
+        self.rig
+            .bones()
+            .iter()
+            .map(|b| b.parent().map(BoneId::index))
+            .collect()
     }
 
     /// The bones that bend, parents first: the columns of `solve` and of a bender's bends.
@@ -126,7 +132,12 @@ impl PyRig {
     /// `curve`, `motion_space` (the rig file's words, as `"spring:0.04"`), `causal`,
     /// `straight`, `sbend`, `bend_torso`. The GIL is released while it solves.
     #[pyo3(signature = (clip = None, **options))]
-    fn solve(&self, py: Python<'_>, clip: Option<&str>, options: Option<&Bound<'_, PyDict>>) -> PyResult<Py<PyAny>> {
+    fn solve(
+        &self,
+        py: Python<'_>,
+        clip: Option<&str>,
+        options: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Py<PyAny>> {
         self.clip_bends(py, clip, options)?.table(py)
     }
 
@@ -224,9 +235,13 @@ impl PyRig {
             Ok(i) => i,
             Err(_) => {
                 let name: String = stroke.extract()?;
-                self.rig.strokes().iter().position(|s| s.name() == name).ok_or_else(|| {
-                    pyo3::exceptions::PyValueError::new_err(format!("unknown stroke \"{name}\""))
-                })?
+                self.rig
+                    .strokes()
+                    .iter()
+                    .position(|s| s.name() == name)
+                    .ok_or_else(|| {
+                        pyo3::exceptions::PyValueError::new_err(format!("unknown stroke \"{name}\""))
+                    })?
             }
         };
         let runs = PyList::empty(py);
@@ -274,13 +289,23 @@ impl PyPose {
 
     /// Each bone's world angle (radians) and stretch: a float32 array `(bones, 2)`.
     fn angles(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
-        let flat: Vec<f32> = self.pose.bones.iter().flat_map(|b| [b.angle, b.stretch]).collect();
+        let flat: Vec<f32> = self
+            .pose
+            .bones
+            .iter()
+            .flat_map(|b| [b.angle, b.stretch])
+            .collect();
         floats_out(py, &flat, &[self.pose.bones.len(), 2])
     }
 
     /// Bone-local points of `bone` (name or index) to world, rigidly (unbent): an `(n, 2)`
     /// array or a list of `[x, y]`.
-    fn to_world(&self, py: Python<'_>, bone: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+    fn to_world(
+        &self,
+        py: Python<'_>,
+        bone: &Bound<'_, PyAny>,
+        points: &Bound<'_, PyAny>,
+    ) -> PyResult<Py<PyAny>> {
         let bone = bone_arg(&self.rig, bone)?;
         let local = points_in(points, &mut Vec::new())?;
         let pose = self.pose.bone(bone);
@@ -290,7 +315,12 @@ impl PyPose {
 
     /// World points to the bone-local frame of `bone` (name or index), rigidly: the inverse
     /// of `to_world`.
-    fn to_local(&self, py: Python<'_>, bone: &Bound<'_, PyAny>, points: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+    fn to_local(
+        &self,
+        py: Python<'_>,
+        bone: &Bound<'_, PyAny>,
+        points: &Bound<'_, PyAny>,
+    ) -> PyResult<Py<PyAny>> {
         let bone = bone_arg(&self.rig, bone)?;
         let world = points_in(points, &mut Vec::new())?;
         let pose = self.pose.bone(bone);

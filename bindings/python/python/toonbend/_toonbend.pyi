@@ -133,8 +133,9 @@ class RealtimeBender:
     @property
     def latency(self) -> int:
         """Ticks between a pose and its bends: 1 with "paper" smoothing, else 0."""
-    def update(self, pose: Union[Pose, Any], dt: float) -> FloatArray:
-        """A tick `dt` seconds after the last, from a Pose or joints (bones, 2, 2): the bends."""
+    def update(self, pose: Union[Pose, Any], dt: float) -> List[float]:
+        """A tick `dt` seconds after the last, from a Pose or joints (bones, 2, 2): the bends,
+        one per bendable bone, as a list (cheaper than an array for a handful of floats)."""
     def reset(self) -> None:
         """Forgets the past: the next tick is a first one."""
     def deform(self, bone: BoneRef, points: Points) -> FloatArray:
