@@ -39,6 +39,7 @@ pub fn straight_rgba(pixmap: &tiny_skia::Pixmap) -> image::RgbaImage {
 /// `threshold`. When more than `max_differing` pixels differ it writes expected|diff|actual
 /// side by side to `target/image-failures/NAME.png` (differing pixels red on a grey copy of
 /// the expected) and returns the message to fail with.
+#[cfg(feature = "render")]
 pub fn compare_images(
     name: &str,
     expected: &image::RgbaImage,

@@ -164,7 +164,7 @@ pub unsafe extern "C" fn toonbend_bender_update_joints(
                 ffi::slice_mut(bends, bends_len, "bends")?,
             )
         };
-        if joints.len() % 2 != 0 {
+        if !joints.len().is_multiple_of(2) {
             return Err(toonbend_embed::Error::new(
                 toonbend_embed::ErrorKind::Buffer,
                 format!(

@@ -108,7 +108,7 @@ fn ticks_through_the_abi_allocate_nothing_after_the_first() {
                     TOONBEND_OK
                 );
                 let (p, b) = (pose.as_ptr(), bends.as_mut_ptr());
-                if i % 2 == 0 {
+                if i.is_multiple_of(2) {
                     assert_eq!(
                         toonbend_bender_update_pose(bender, p, bones, dt, b, columns),
                         TOONBEND_OK

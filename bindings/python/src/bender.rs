@@ -73,7 +73,7 @@ impl PyRealtimeBender {
         } else {
             self.numbers.clear();
             floats_in(pose, &mut self.numbers)?;
-            if self.numbers.len() % 4 != 0 {
+            if !self.numbers.len().is_multiple_of(4) {
                 return Err(PyValueError::new_err(format!(
                     "joints: expected 4 numbers per bone (start x, y, end x, y), found {}",
                     self.numbers.len()

@@ -158,7 +158,7 @@ pub(crate) fn floats_in(values: &Bound<'_, PyAny>, out: &mut Vec<f32>) -> PyResu
 pub(crate) fn points_in(values: &Bound<'_, PyAny>, scratch: &mut Vec<f32>) -> PyResult<Vec<Vec2>> {
     scratch.clear();
     floats_in(values, scratch)?;
-    if scratch.len() % 2 != 0 {
+    if !scratch.len().is_multiple_of(2) {
         return Err(PyValueError::new_err(format!(
             "points: expected pairs (x, y), found {} numbers",
             scratch.len()
