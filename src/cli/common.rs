@@ -1,115 +1,28 @@
 //! What the subcommands share: reading a rig with the file named in errors, choosing a clip,
-//! the bend flags, and the exit code of an error.
+//! and the bend flags.
 
-use anyhow::Context;
-use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
 use toonbend::words::Named;
-use toonbend::{BendTuning, ClipId, Curve, Limits, MotionSpace, Rig, RigError, Smoothing, SolveOptions};
+use toonbend::{BendTuning, ClipId, Curve, MotionSpace, Rig, Smoothing, SolveOptions};
+
+use super::fault::bad_input;
+use super::input;
 
 /// The built-in example character, embedded so that it works from any directory.
 pub const BUILTIN_WALKER: &str = include_str!("../../examples/walk_cycle/walker.json");
 /// The name that selects it on the command line.
 pub const BUILTIN_WALKER_NAME: &str = "builtin:walker";
 
-/// A fault in what the user gave: a bad file, a bad flag value. Exits with code 2.
-#[derive(Debug)]
-pub struct BadInput(pub String);
-
-impl std::fmt::Display for BadInput {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for BadInput {}
-
-/// 2 for bad input or usage anywhere in the chain, 1 otherwise.
-pub fn exit_code(e: &anyhow::Error) -> u8 {
-    if e.chain().any(|c| c.is::<BadInput>() || c.is::<RigError>()) {
-        2
-    } else {
-        1
-    }
-}
-
-/// Whether the error is a write to a pipe whose reader has gone.
-pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
-    e.chain().any(|c| {
-        c.downcast_ref::<std::io::Error>()
-            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
-    })
-}
-
-/// A bad-input error with a message.
-pub fn bad_input(message: impl Into<String>) -> anyhow::Error {
-    anyhow::Error::new(BadInput(message.into()))
-}
-
-/// The limits every subcommand reads its rig with: the defaults changed by the global flags.
-static LIMITS: OnceLock<Limits> = OnceLock::new();
-
-/// Sets the limits [`load_rig`] uses (once, from the global flags, before any rig is read).
-pub fn set_limits(limits: Limits) {
-    let _ = LIMITS.set(limits);
-}
-
-fn limits() -> Limits {
-    LIMITS.get().copied().unwrap_or_default()
-}
-
 /// Reads and validates a rig; errors name the file, and each line of a list of problems
 /// starts with it.
 pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
     let shown = path.display().to_string();
-    let limits = limits();
     let bytes = if shown == BUILTIN_WALKER_NAME {
         BUILTIN_WALKER.as_bytes().to_vec()
     } else {
-        read_rig_file(path, &shown, &limits)?
+        input::read_file(path, "a toonbend/1 JSON file")?
     };
-    Rig::from_slice(&bytes, &limits).map_err(|e| bad_input(e.in_file(&shown)))
-}
-
-/// The bytes of a regular file of at most `max_file_bytes`, read without trusting its size.
-fn read_rig_file(path: &Path, shown: &str, limits: &Limits) -> anyhow::Result<Vec<u8>> {
-    let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => bad_input(format!("{shown}: no such file")),
-        _ => anyhow::Error::new(e).context(format!("{shown}: cannot read")),
-    })?;
-    if meta.is_dir() {
-        return Err(bad_input(format!(
-            "{shown}: is a directory, expected a toonbend/1 JSON file"
-        )));
-    }
-    if !meta.is_file() {
-        // A pipe or a device may never end (or never start): only files are read.
-        return Err(bad_input(format!(
-            "{shown}: not a regular file (a device, pipe or socket), expected a toonbend/1 JSON file"
-        )));
-    }
-    let too_big = |found: u64| {
-        bad_input(format!(
-            "{shown}: the file is {found} bytes or more, above the limit max_file_bytes = {} ({} MiB); \
-             raise it with --max-file-mb",
-            limits.max_file_bytes,
-            limits.max_file_bytes >> 20
-        ))
-    };
-    if meta.len() > limits.max_file_bytes {
-        return Err(too_big(meta.len()));
-    }
-    let file = std::fs::File::open(path).with_context(|| format!("{shown}: cannot read"))?;
-    // The file may grow between the size check and the read: read one byte past the limit.
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
-    file.take(limits.max_file_bytes.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .with_context(|| format!("{shown}: cannot read"))?;
-    if bytes.len() as u64 > limits.max_file_bytes {
-        return Err(too_big(bytes.len() as u64));
-    }
-    Ok(bytes)
+    Rig::from_slice(&bytes, &input::limits()).map_err(|e| bad_input(e.in_file(&shown)))
 }
 
 /// The clip named, or the rig's first.
@@ -117,7 +30,7 @@ pub fn choose_clip(rig: &Rig, name: Option<&str>, file: &Path) -> anyhow::Result
     match name {
         Some(n) => rig.clip_id(n).ok_or_else(|| {
             let known: Vec<&str> = rig.clips().iter().map(|c| c.name()).collect();
-            let hint = toonbend::error::nearest(n, known.iter().copied())
+            let hint = toonbend::load::nearest(n, known.iter().copied())
                 .map_or(String::new(), |k| format!(" (did you mean \"{k}\"?)"));
             bad_input(format!(
                 "--clip: unknown clip \"{n}\"{hint}; {} has {}",
@@ -242,8 +155,7 @@ impl CurveFlag {
             CurveFlag::Named(c) => Ok(*c),
             CurveFlag::Table(path) => {
                 let shown = path.display();
-                let text = std::fs::read_to_string(path)
-                    .map_err(|e| bad_input(format!("{shown}: cannot read: {e}")))?;
+                let text = input::read_text(path, "a curve table (numbers from 0 to 1)")?;
                 let mut samples = Vec::new();
                 for (i, word) in text
                     .split(|c: char| c == ',' || c.is_whitespace())

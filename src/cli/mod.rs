@@ -5,17 +5,20 @@ mod beyond;
 mod common;
 mod curves;
 mod export;
+mod fault;
 mod figures;
 mod frames;
 mod import_bvh;
+mod input;
 mod inspect;
+mod look;
 
 mod output;
 mod render;
 
 use clap::{Parser, Subcommand};
 
-pub use common::{exit_code, is_broken_pipe};
+pub use fault::{exit_code, is_broken_pipe};
 
 const AFTER_HELP: &str = "\
 Exit codes:
@@ -72,7 +75,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     if let Some(mb) = cli.max_file_mb {
         limits.max_file_bytes = mb << 20;
     }
-    common::set_limits(limits);
+    input::set_limits(limits);
     match cli.command {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),

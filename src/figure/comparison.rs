@@ -7,10 +7,13 @@ use std::io::Write;
 
 use tiny_skia::Pixmap;
 
-use super::{FigureError, GifOptions, GifWriter, SheetLayout, SheetStyle, SideBySide, SweepLayout};
-use super::{compose_sheet, compose_sweep};
+use super::error::{FigureError, new_pixmap};
+use super::sheet::{SheetLayout, SheetStyle, SweepLayout, compose_sheet, compose_sweep};
+use super::side_by_side::SideBySide;
+use crate::encode::{GifOptions, GifWriter};
 use crate::render::{ClipRenderer, RenderError, RenderSettings};
-use crate::{ClipId, Rig, SolveOptions};
+use crate::rig2d::{ClipId, Rig};
+use crate::solve::SolveOptions;
 
 /// `count` frames evenly spaced over one cycle of `frames` (all of them when `count` is larger).
 #[must_use]
@@ -110,17 +113,14 @@ pub fn comparison_gif<W: Write>(
         height: h,
         reason: "expected a drawable area",
     })?;
-    let (mut left, mut right) = (
-        super::new_pixmap(cell_w, cell_h)?,
-        super::new_pixmap(cell_w, cell_h)?,
-    );
+    let (mut left, mut right) = (new_pixmap(cell_w, cell_h)?, new_pixmap(cell_w, cell_h)?);
     for frame in 0..pair.bent.frames() {
         pair.straight.render_frame(frame, &mut left)?;
         pair.bent.render_frame(frame, &mut right)?;
         side.compose_into(&mut canvas, &left, &right)?;
         gif.push(&canvas)?;
     }
-    gif.finish()
+    Ok(gif.finish()?)
 }
 
 /// Figure 9: frame `frame` of `clip` at each largest bend of `b_max_deg` (degrees), side by

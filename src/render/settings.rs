@@ -2,7 +2,6 @@
 //! ([`RenderError`]).
 
 use super::overlay::Overlays;
-use crate::geom::StrokePathError;
 use crate::rig2d::Rgba;
 
 /// Largest canvas side in pixels.
@@ -17,9 +16,6 @@ pub const MAX_LOOPED_FRAME: usize = 1 << 24;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum RenderError {
-    /// A stroke's path data does not parse.
-    #[error(transparent)]
-    Path(#[from] StrokePathError),
     /// The canvas size is zero or too large.
     #[error("canvas size {width}x{height} is not allowed: {why}")]
     BadSize {
@@ -60,9 +56,6 @@ pub enum RenderError {
         /// Pixmap height.
         found_height: u32,
     },
-    /// The PNG encoder failed.
-    #[error("PNG encoding failed: {0}")]
-    Encode(String),
 }
 
 /// Where the camera looks.

@@ -4,6 +4,9 @@
 
 use std::ffi::{CStr, c_char};
 
+use glam::Vec2;
+
+use crate::ToonbendVec2;
 use crate::guard::Failure;
 
 /// The `T` behind `ptr`.
@@ -124,4 +127,36 @@ fn aligned<T>(ptr: *const T, what: &str) -> Result<(), Failure> {
             std::mem::align_of::<T>()
         )))
     }
+}
+
+/// The buffers a deform converts C's points through, kept by a handle to be reused.
+#[derive(Debug, Default)]
+pub(crate) struct PointScratch {
+    local: Vec<Vec2>,
+    world: Vec<Vec2>,
+}
+
+/// Maps `count` points read at `local` into `world` with `deform`, through `scratch`.
+///
+/// # Safety
+/// `local` and `world` are NULL (with `count` 0) or point to `count` points, readable and
+/// writable, that do not overlap.
+pub(crate) unsafe fn map_points(
+    local: *const ToonbendVec2,
+    world: *mut ToonbendVec2,
+    count: usize,
+    scratch: &mut PointScratch,
+    deform: impl FnOnce(&[Vec2], &mut [Vec2]) -> toonbend_embed::Result<()>,
+) -> Result<(), Failure> {
+    // SAFETY: the caller's promises, passed on.
+    let (local, world) = unsafe { (slice(local, count, "local")?, slice_mut(world, count, "world")?) };
+    scratch.local.clear();
+    scratch.local.extend(local.iter().map(|&p| Vec2::from(p)));
+    scratch.world.clear();
+    scratch.world.resize(count, Vec2::ZERO);
+    deform(&scratch.local, &mut scratch.world)?;
+    for (w, &m) in world.iter_mut().zip(&scratch.world) {
+        *w = m.into();
+    }
+    Ok(())
 }

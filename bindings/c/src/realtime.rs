@@ -18,8 +18,7 @@ pub struct ToonbendBender {
     bender: Bender,
     poses: Vec<BonePose>,
     joints: Vec<[Vec2; 2]>,
-    local: Vec<Vec2>,
-    world: Vec<Vec2>,
+    points: ffi::PointScratch,
 }
 
 /// A bender for `rig` with `options` (NULL: a spring of 40 ms and the rig's settings) into
@@ -45,8 +44,7 @@ pub unsafe extern "C" fn toonbend_bender_new(
             bender,
             poses: Vec::with_capacity(bones),
             joints: Vec::with_capacity(bones),
-            local: Vec::new(),
-            world: Vec::new(),
+            points: ffi::PointScratch::default(),
         };
         // SAFETY: as above.
         unsafe { ffi::hand_out(out, handle) }
@@ -214,22 +212,10 @@ pub unsafe extern "C" fn toonbend_bender_deform(
 ) -> ToonbendStatus {
     guard::status(|| {
         // SAFETY: the caller's promises, passed on.
-        let (b, local, world) = unsafe {
-            (
-                ffi::exclusive(bender, "bender")?,
-                ffi::slice(local, count, "local")?,
-                ffi::slice_mut(world, count, "world")?,
-            )
-        };
+        let b = unsafe { ffi::exclusive(bender, "bender") }?;
         let bone = rig::bone_at(b.bender.rig(), bone)?;
-        b.local.clear();
-        b.local.extend(local.iter().map(|&p| Vec2::from(p)));
-        b.world.clear();
-        b.world.resize(count, Vec2::ZERO);
-        b.bender.deform(bone, &b.local, &mut b.world)?;
-        for (w, &m) in world.iter_mut().zip(&b.world) {
-            *w = m.into();
-        }
-        Ok(())
+        let (bender, scratch) = (&mut b.bender, &mut b.points);
+        // SAFETY: as above.
+        unsafe { ffi::map_points(local, world, count, scratch, |l, w| bender.deform(bone, l, w)) }
     })
 }

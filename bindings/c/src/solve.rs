@@ -181,21 +181,14 @@ pub unsafe extern "C" fn toonbend_bends_deform(
 ) -> ToonbendStatus {
     guard::status(|| {
         // SAFETY: the caller's promises, passed on.
-        let (b, local, world) = unsafe {
-            (
-                ffi::reference(bends, "bends")?,
-                ffi::slice(local, count, "local")?,
-                ffi::slice_mut(world, count, "world")?,
-            )
-        };
-        let solved = &b.solved;
-        let bone = rig::bone_at(solved.rig(), bone)?;
-        let local: Vec<glam::Vec2> = local.iter().map(|&p| p.into()).collect();
-        let mut mapped = vec![glam::Vec2::ZERO; local.len()];
-        solved.deform(frame, bone, &local, &mut mapped)?;
-        for (w, m) in world.iter_mut().zip(mapped) {
-            *w = m.into();
+        let b = unsafe { ffi::reference(bends, "bends") }?;
+        let bone = rig::bone_at(b.solved.rig(), bone)?;
+        let scratch = &mut ffi::PointScratch::default();
+        // SAFETY: as above.
+        unsafe {
+            ffi::map_points(local, world, count, scratch, |l, w| {
+                b.solved.deform(frame, bone, l, w)
+            })
         }
-        Ok(())
     })
 }

@@ -70,7 +70,7 @@ pub struct StrokeRun {
 ///
 /// # Errors
 /// An argument error for an index past the last stroke or a tolerance or spacing that is not
-/// above 0; a render error for path data that does not parse.
+/// above 0.
 pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32, spacing: Option<f32>) -> Result<Vec<StrokeRun>> {
     let stroke = rig.strokes().get(index).ok_or_else(|| {
         Error::argument(format!(
@@ -90,8 +90,7 @@ pub fn stroke_runs(rig: &Rig, index: usize, tolerance: f32, spacing: Option<f32>
             "spacing: expected rig units above 0, found {step}"
         )));
     }
-    let path = toonbend::geom::parse_path(stroke.path_data(), usize::MAX)
-        .map_err(|e| Error::new(ErrorKind::Render, format!("stroke \"{}\": {e}", stroke.name())))?;
+    let path = toonbend::geom::bez_path(stroke.path());
     let bones = stroke.bones();
     if bones.is_empty() {
         return Ok(Vec::new());

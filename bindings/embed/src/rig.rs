@@ -103,7 +103,7 @@ pub fn bone_at(rig: &Rig, index: usize) -> Result<BoneId> {
 
 /// "unknown clip "wlak" (did you mean "walk"?); the rig has walk, run".
 fn unknown<'a>(what: &str, name: &str, known: impl Iterator<Item = &'a str> + Clone) -> Error {
-    let hint = toonbend::error::nearest(name, known.clone())
+    let hint = toonbend::load::nearest(name, known.clone())
         .map_or(String::new(), |k| format!(" (did you mean \"{k}\"?)"));
     let list: Vec<&str> = known.collect();
     Error::argument(format!(

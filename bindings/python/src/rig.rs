@@ -7,7 +7,7 @@ use std::sync::Arc;
 use glam::Vec2;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use toonbend::{BoneId, ClipId, Limits, Pose, Rig, rig2d::YAxis};
+use toonbend::{BoneId, BonePose, ClipId, Limits, Pose, Rig, rig2d::YAxis};
 use toonbend_embed::{SolvedClip, render, rig};
 
 use crate::clip::PyClipBends;
@@ -306,11 +306,7 @@ impl PyPose {
         bone: &Bound<'_, PyAny>,
         points: &Bound<'_, PyAny>,
     ) -> PyResult<Py<PyAny>> {
-        let bone = bone_arg(&self.rig, bone)?;
-        let local = points_in(points, &mut Vec::new())?;
-        let pose = self.pose.bone(bone);
-        let world: Vec<Vec2> = local.iter().map(|&p| pose.to_world(p)).collect();
-        points_out(py, &world)
+        self.map(py, bone, points, |pose, p| pose.to_world(p))
     }
 
     /// World points to the bone-local frame of `bone` (name or index), rigidly: the inverse
@@ -321,17 +317,29 @@ impl PyPose {
         bone: &Bound<'_, PyAny>,
         points: &Bound<'_, PyAny>,
     ) -> PyResult<Py<PyAny>> {
-        let bone = bone_arg(&self.rig, bone)?;
-        let world = points_in(points, &mut Vec::new())?;
-        let pose = self.pose.bone(bone);
-        let (axis, stretch) = (pose.axis(), pose.stretch);
-        let local: Vec<Vec2> = world
-            .iter()
-            .map(|&p| {
-                let d = Vec2::new(axis.x, -axis.y).rotate(p - pose.start);
-                Vec2::new(if stretch != 0.0 { d.x / stretch } else { d.x }, d.y)
-            })
+        self.map(py, bone, points, |pose, p| {
+            let axis = pose.axis();
+            let d = Vec2::new(axis.x, -axis.y).rotate(p - pose.start);
+            let stretch = if pose.stretch != 0.0 { pose.stretch } else { 1.0 };
+            Vec2::new(d.x / stretch, d.y)
+        })
+    }
+}
+
+impl PyPose {
+    /// `points` through `map` with the pose of `bone`.
+    fn map(
+        &self,
+        py: Python<'_>,
+        bone: &Bound<'_, PyAny>,
+        points: &Bound<'_, PyAny>,
+        map: impl Fn(&BonePose, Vec2) -> Vec2,
+    ) -> PyResult<Py<PyAny>> {
+        let pose = self.pose.bone(bone_arg(&self.rig, bone)?);
+        let mapped: Vec<Vec2> = points_in(points, &mut Vec::new())?
+            .into_iter()
+            .map(|p| map(pose, p))
             .collect();
-        points_out(py, &local)
+        points_out(py, &mapped)
     }
 }
