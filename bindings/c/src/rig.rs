@@ -103,6 +103,11 @@ unsafe fn with_rig<T>(rig: *const ToonbendRig, fallback: T, read: impl FnOnce(&T
     .unwrap_or(fallback)
 }
 
+/// Name `index` of `names` for C, NULL past the last.
+fn name_at(names: &[CString], index: usize) -> *const c_char {
+    names.get(index).map_or(std::ptr::null(), |n| n.as_ptr())
+}
+
 /// The number of bones; 0 for NULL.
 ///
 /// # Safety
@@ -121,11 +126,7 @@ pub unsafe extern "C" fn toonbend_rig_bone_count(rig: *const ToonbendRig) -> usi
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn toonbend_rig_bone_name(rig: *const ToonbendRig, bone: usize) -> *const c_char {
     // SAFETY: the caller's promise, passed on.
-    unsafe {
-        with_rig(rig, std::ptr::null(), |r| {
-            r.bone_names.get(bone).map_or(std::ptr::null(), |n| n.as_ptr())
-        })
-    }
+    unsafe { with_rig(rig, std::ptr::null(), |r| name_at(&r.bone_names, bone)) }
 }
 
 /// The number of clips; 0 for NULL.
@@ -145,11 +146,7 @@ pub unsafe extern "C" fn toonbend_rig_clip_count(rig: *const ToonbendRig) -> usi
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn toonbend_rig_clip_name(rig: *const ToonbendRig, clip: usize) -> *const c_char {
     // SAFETY: the caller's promise, passed on.
-    unsafe {
-        with_rig(rig, std::ptr::null(), |r| {
-            r.clip_names.get(clip).map_or(std::ptr::null(), |n| n.as_ptr())
-        })
-    }
+    unsafe { with_rig(rig, std::ptr::null(), |r| name_at(&r.clip_names, clip)) }
 }
 
 /// The frames of clip `clip`; 0 for NULL or past the last clip.
@@ -172,6 +169,31 @@ pub unsafe extern "C" fn toonbend_rig_fps(rig: *const ToonbendRig) -> f32 {
     unsafe { with_rig(rig, 0.0, |r| r.rig.fps()) }
 }
 
+/// Looks `name` up in the rig with `lookup`, its index into `*index`.
+///
+/// # Safety
+/// `rig` is NULL or a live rig; `name` NULL or a NUL-terminated string; `index` NULL or
+/// writable.
+unsafe fn find(
+    rig: *const ToonbendRig,
+    name: *const c_char,
+    index: *mut usize,
+    lookup: impl FnOnce(&Rig, &str) -> toonbend_embed::Result<usize>,
+) -> ToonbendStatus {
+    guard::status(|| {
+        // SAFETY: the caller's promises, passed on.
+        let (r, name, index) = unsafe {
+            (
+                ffi::reference(rig, "rig")?,
+                ffi::text(name, "name")?,
+                ffi::exclusive(index, "index")?,
+            )
+        };
+        *index = lookup(&r.rig, name)?;
+        Ok(())
+    })
+}
+
 /// The index of the bone named `name` into `*index`; `TOONBEND_ERROR_ARGUMENT` for a name the
 /// rig does not have (the message lists its bones).
 ///
@@ -184,18 +206,8 @@ pub unsafe extern "C" fn toonbend_rig_find_bone(
     name: *const c_char,
     index: *mut usize,
 ) -> ToonbendStatus {
-    guard::status(|| {
-        // SAFETY: the caller's promises, passed on.
-        let (r, name, index) = unsafe {
-            (
-                ffi::reference(rig, "rig")?,
-                ffi::text(name, "name")?,
-                ffi::exclusive(index, "index")?,
-            )
-        };
-        *index = rig::bone_named(&r.rig, name)?.index();
-        Ok(())
-    })
+    // SAFETY: the caller's promises, passed on.
+    unsafe { find(rig, name, index, |r, name| Ok(rig::bone_named(r, name)?.index())) }
 }
 
 /// The index of the clip named `name` into `*index`; `TOONBEND_ERROR_ARGUMENT` for a name the
@@ -209,19 +221,12 @@ pub unsafe extern "C" fn toonbend_rig_find_clip(
     name: *const c_char,
     index: *mut usize,
 ) -> ToonbendStatus {
-    guard::status(|| {
-        // SAFETY: the caller's promises, passed on.
-        let (r, name, index) = unsafe {
-            (
-                ffi::reference(rig, "rig")?,
-                ffi::text(name, "name")?,
-                ffi::exclusive(index, "index")?,
-            )
-        };
-        let clip = rig::clip_named(&r.rig, Some(name))?;
-        *index = clip.index();
-        Ok(())
-    })
+    // SAFETY: the caller's promises, passed on.
+    unsafe {
+        find(rig, name, index, |r, name| {
+            Ok(rig::clip_named(r, Some(name))?.index())
+        })
+    }
 }
 
 thread_local! {
