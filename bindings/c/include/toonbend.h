@@ -247,7 +247,7 @@ ToonbendStatus toonbend_render(const struct ToonbendRig *rig,
 ToonbendStatus toonbend_rig_load_path(const char *path, struct ToonbendRig **out);
 
 // Reads a rig from `len` bytes of UTF-8 JSON at `bytes` into `*out`, with the default limits.
-// `name` (NULL for "<bytes>") stands for the file in error messages.
+// `name` (NULL for `"<bytes>"`) stands for the file in error messages.
 //
 // # Safety
 // `bytes` is NULL (with `len` 0) or points to `len` readable bytes; `name` is NULL or a

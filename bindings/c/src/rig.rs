@@ -57,7 +57,7 @@ pub unsafe extern "C" fn toonbend_rig_load_path(
 }
 
 /// Reads a rig from `len` bytes of UTF-8 JSON at `bytes` into `*out`, with the default limits.
-/// `name` (NULL for "<bytes>") stands for the file in error messages.
+/// `name` (NULL for `"<bytes>"`) stands for the file in error messages.
 ///
 /// # Safety
 /// `bytes` is NULL (with `len` 0) or points to `len` readable bytes; `name` is NULL or a

@@ -13,7 +13,7 @@
 //!   whose lengths are checked;
 //! - with `render`, [`render`]: a frame into a caller's RGBA buffer, and a stroke's art in its
 //!   bones' frames;
-//! - [`reference`]: a fixed scenario run through the library's own API, which the bindings'
+//! - [`reference`](mod@reference): a fixed scenario run through the library's own API, which the bindings'
 //!   tests compare against.
 //!
 //! Nothing here panics on bad input: every length, index and word is checked and refused with
