@@ -38,10 +38,12 @@
 //! ```
 
 mod json;
+mod lottie;
 pub mod spine;
 mod svg;
 
 pub use json::{
     BoneGeometry, Canvas, FrameGeometry, GEOMETRY_FORMAT, GeometryFile, Run, StrokeGeometry, frame_geometry,
 };
+pub use lottie::{LottieOptions, compare_lottie_json, dotlottie, lottie_json};
 pub use svg::{SvgPainter, frame_svg, write_art_svg};

@@ -25,7 +25,7 @@ pub fn export_spine(
     // Every check comes before the first byte is written.
     if frames || single_file {
         return Err(bad_input(
-            "--frames, --single-file: a Spine export holds whole animations in one skeleton; use --clip to \
+            "--frames, --cycles, --single-file: a Spine export holds whole animations in one skeleton; use --clip to \
              choose one",
         ));
     }
