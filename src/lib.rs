@@ -122,12 +122,14 @@ pub mod format;
 pub mod geom;
 pub mod line_of_action;
 pub mod load;
+pub mod pops;
 pub mod realtime;
 #[cfg(feature = "render")]
 pub mod render;
 pub mod rig2d;
 pub mod sbend;
 pub mod solve;
+pub mod steady;
 
 pub use anim::{BonePose, Pose, sample, sample_into};
 pub use bend::{BendKind, BendParams, BendSolution, BoneArc, BoneMotion, Curve};

@@ -5,6 +5,7 @@
 use glam::Vec2;
 
 use crate::bend::Curve;
+use crate::steady::Steady;
 
 /// Index of a bone in [`Rig::bones`]; parents always have smaller indices than their children.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -58,6 +59,10 @@ pub enum Smoothing {
         /// Time for the follower to close half the gap.
         half_life: f32,
     },
+    /// Bends that do not pop ([`crate::steady`]): the end joints' motion filtered before the
+    /// frame rule, hinges faded into their pairs, and every bend guarded against a jump or a
+    /// snap through zero. It has a causal form for real time.
+    Steady(Steady),
 }
 
 impl Smoothing {
@@ -65,6 +70,8 @@ impl Smoothing {
     pub const GAUSSIAN: Smoothing = Smoothing::Gaussian { sigma: 1.5 };
     /// The default spring: a 40 ms half-life.
     pub const SPRING: Smoothing = Smoothing::Spring { half_life: 0.04 };
+    /// The default steady smoothing: a motion window of sigma 1.5 frames.
+    pub const STEADY: Smoothing = Smoothing::Steady(Steady { sigma: 1.5 });
 }
 
 /// Where bone motion is measured.

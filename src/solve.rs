@@ -7,8 +7,10 @@ use crate::anim::{self, BonePose, Pose};
 use crate::bend::{self, ArcFrame, BendParams, BendSolution, BoneArc, BoneMotion, Curve};
 use crate::rig2d::{BoneId, ClipId, MotionSpace, Rig, Smoothing};
 use crate::sbend::CurveSpan;
+use crate::steady as steady_math;
 
 mod shape;
+mod steady;
 
 pub use shape::{SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends};
 
@@ -142,6 +144,47 @@ struct BoneSetup {
     hinge: Option<(BoneId, f32, Option<usize>)>,
 }
 
+impl BoneSetup {
+    /// The bone's solution on a frame, from `start` (its own, or its pair's) to its end; see
+    /// [`FrameSolver::solve_frame`] for `other` and `fps`.
+    fn solve(&self, now: &Pose, other: Option<(&Pose, bool)>, fps: f32, start: Vec2) -> BendSolution {
+        let Some((o, forward)) = other else {
+            return BendSolution::STILL;
+        };
+        let end = now.bone(self.bone).end;
+        let moved = o.bone(self.bone).end;
+        // The solve reads motion as j2_next - j2: a backward difference is handed over as
+        // the same step taken forward from j2.
+        let j2_next = if forward { moved } else { end + (end - moved) };
+        let motion = BoneMotion {
+            j1: start,
+            j2: end,
+            j2_next,
+            j3: self.child.map(|c| now.bone(c).end),
+        };
+        bend::solve(&motion, &BendParams { fps, ..self.params })
+    }
+}
+
+/// One bendable bone on one frame in parts, for a smoothing that blends a hinge into its pair
+/// over time ([`FrameSolver::solve_parts`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct FrameParts {
+    /// The bone's own solution, at its limit too.
+    pub(crate) own: BendSolution,
+    /// For the lower bone of a hinge: the pair's combined solution, how far its arc is faded
+    /// in by the hinge's angle ([`steady_math::pair_weight`]), and the parent's cell.
+    pub(crate) pair: Option<(BendSolution, f32, Option<usize>)>,
+}
+
+impl FrameParts {
+    /// A bone that did not move.
+    pub(crate) const STILL: FrameParts = FrameParts {
+        own: BendSolution::STILL,
+        pair: None,
+    };
+}
+
 /// The bends of every bendable bone on one frame, from the pose of that frame and of the other
 /// sampled frame: the frame rule of [`ClipBends::solve`] and of
 /// [`RealtimeBender`](crate::realtime::RealtimeBender), kept in one place.
@@ -248,23 +291,7 @@ impl FrameSolver {
             let hyper = setup
                 .hinge
                 .filter(|&(p, limit, _)| pair_is_hyperextended(now, p, b, limit, self.hinge_tolerance));
-            let end = now.bone(b).end;
-            let solve_from = |start: Vec2| match other {
-                None => BendSolution::STILL,
-                Some((o, forward)) => {
-                    let moved = o.bone(b).end;
-                    // The solve reads motion as j2_next - j2: a backward difference is
-                    // handed over as the same step taken forward from j2.
-                    let j2_next = if forward { moved } else { end + (end - moved) };
-                    let motion = BoneMotion {
-                        j1: start,
-                        j2: end,
-                        j2_next,
-                        j3: setup.child.map(|c| now.bone(c).end),
-                    };
-                    bend::solve(&motion, &BendParams { fps, ..setup.params })
-                }
-            };
+            let solve_from = |start: Vec2| setup.solve(now, other, fps, start);
             let start = hyper.map_or(now.bone(b).start, |(p, _, _)| now.bone(p).start);
             let solution = solve_from(start);
             let mut cell = BoneFrame {
@@ -298,6 +325,35 @@ impl FrameSolver {
     }
 }
 
+impl FrameSolver {
+    /// As [`FrameSolver::solve_frame`], in parts: every bone's own solution, at its hinge's
+    /// limit too, and for every hinge its pair's solution and weight, on every frame.
+    pub(crate) fn solve_parts(
+        &self,
+        now: &Pose,
+        other: Option<(&Pose, bool)>,
+        fps: f32,
+        out: &mut [FrameParts],
+    ) {
+        assert_eq!(
+            out.len(),
+            self.setups.len(),
+            "solve_parts: one cell per bendable bone"
+        );
+        for (setup, cell) in self.setups.iter().zip(out.iter_mut()) {
+            let b = setup.bone;
+            let own = setup.solve(now, other, fps, now.bone(b).start);
+            let pair = setup.hinge.map(|(p, limit, pk)| {
+                let (j0, j1, j2) = (now.bone(p).start, now.bone(b).start, now.bone(b).end);
+                let weight =
+                    steady_math::pair_weight(bend::interior_angle(j0, j1, j2), limit, self.hinge_tolerance);
+                (setup.solve(now, other, fps, j0), weight, pk)
+            });
+            *cell = FrameParts { own, pair };
+        }
+    }
+}
+
 impl ClipBends {
     /// Solves `clip` of `rig` with `options`.
     ///
@@ -315,37 +371,16 @@ impl ClipBends {
             FrameSolver::new(rig, options.b_max, options.v_max, curve).with_hyper_blend(options.hyper_blend);
         let nb = solver.bones().len();
 
-        // Poses in the chosen motion space, three at a time (frames t-1, t, t+1): memory
-        // stays one rig's worth whatever the clip's length.
-        let sample = |t: i64, out: &mut Pose| {
-            anim::sample_into(rig, Some(clip), t as f32, out);
-            into_motion_space(out, space);
-        };
-        let (mut before, mut current, mut after) = (Pose::default(), Pose::default(), Pose::default());
-        sample(-1, &mut before);
-        sample(0, &mut current);
-
         // frames x bendable bones is within the rig's `max_bone_frames`, checked on loading.
         let mut data = vec![BoneFrame::STILL; frames * nb];
-        for t in 0..frames as i64 {
-            sample(t + 1, &mut after);
-            // The other sampled frame, and whether it comes after (forward difference).
-            let other = if options.causal {
-                (looping || t > 0).then_some((&before, false))
-            } else if looping || t + 1 < frames as i64 {
-                Some((&after, true))
-            } else if t > 0 {
-                Some((&before, false))
-            } else {
-                None
-            };
-            let row = t as usize * nb;
-            solver.solve_frame(&current, other, rig.fps(), &mut data[row..row + nb]);
-            // Move the window on: t-1 <- t <- t+1.
-            std::mem::swap(&mut before, &mut current);
-            std::mem::swap(&mut current, &mut after);
+        let smoothing = options.smoothing.unwrap_or(rig.global_bend().smoothing);
+        if let Smoothing::Steady(s) = smoothing {
+            // Smoothed as it is solved: its filters act before the frame rule and between the
+            // bones of a hinge, not on each bone's finished series.
+            steady::solve_clip(rig, clip, space, &solver, s, options.causal, &mut data);
+        } else {
+            solve_frames(rig, clip, space, &solver, options.causal, &mut data);
         }
-
         if options.straight {
             for cell in &mut data {
                 cell.bend = 0.0;
@@ -354,16 +389,17 @@ impl ClipBends {
                 }
             }
         }
-        let smoothing = options.smoothing.unwrap_or(rig.global_bend().smoothing);
-        let mut series = vec![0.0f32; frames];
-        let mut smoothed = vec![0.0f32; frames];
-        for k in 0..nb {
-            for t in 0..frames {
-                series[t] = data[t * nb + k].bend;
-            }
-            smooth(smoothing, &series, looping, rig.fps(), &mut smoothed);
-            for t in 0..frames {
-                data[t * nb + k].bend = smoothed[t];
+        if !matches!(smoothing, Smoothing::Steady(_)) {
+            let mut series = vec![0.0f32; frames];
+            let mut smoothed = vec![0.0f32; frames];
+            for k in 0..nb {
+                for t in 0..frames {
+                    series[t] = data[t * nb + k].bend;
+                }
+                smooth(smoothing, &series, looping, rig.fps(), &mut smoothed);
+                for t in 0..frames {
+                    data[t * nb + k].bend = smoothed[t];
+                }
             }
         }
         let bones = solver.bones().to_vec();
@@ -457,6 +493,49 @@ impl ClipBends {
         let cell = |b| self.get(frame, b).copied();
         deformers_into(rig, pose, cell, out);
         self.shaping.apply(rig, pose, cell, out);
+    }
+}
+
+/// The paper's frame rule over a clip into `data` (frames x bendable bones, row by row): a
+/// forward difference on every frame, the last frame of a clip that does not loop taking the
+/// step before it; `causal`, a backward difference on every frame.
+fn solve_frames(
+    rig: &Rig,
+    clip: ClipId,
+    space: MotionSpace,
+    solver: &FrameSolver,
+    causal: bool,
+    data: &mut [BoneFrame],
+) {
+    let c = rig.clip(clip);
+    let (frames, looping) = (c.frames() as i64, c.looping());
+    let nb = solver.bones().len();
+    // Poses in the chosen motion space, three at a time (frames t-1, t, t+1): memory
+    // stays one rig's worth whatever the clip's length.
+    let sample = |t: i64, out: &mut Pose| {
+        anim::sample_into(rig, Some(clip), t as f32, out);
+        into_motion_space(out, space);
+    };
+    let (mut before, mut current, mut after) = (Pose::default(), Pose::default(), Pose::default());
+    sample(-1, &mut before);
+    sample(0, &mut current);
+    for t in 0..frames {
+        sample(t + 1, &mut after);
+        // The other sampled frame, and whether it comes after (forward difference).
+        let other = if causal {
+            (looping || t > 0).then_some((&before, false))
+        } else if looping || t + 1 < frames {
+            Some((&after, true))
+        } else if t > 0 {
+            Some((&before, false))
+        } else {
+            None
+        };
+        let row = t as usize * nb;
+        solver.solve_frame(&current, other, rig.fps(), &mut data[row..row + nb]);
+        // Move the window on: t-1 <- t <- t+1.
+        std::mem::swap(&mut before, &mut current);
+        std::mem::swap(&mut current, &mut after);
     }
 }
 
@@ -604,6 +683,9 @@ pub fn smooth(smoothing: Smoothing, bends: &[f32], looping: bool, fps: f32, out:
                 *slot = sum / weight;
             }
         }
+        // What the steady smoothing does to a finished series: its guard (the clip's solve
+        // runs the rest before the frame rule).
+        Smoothing::Steady(_) => steady_math::guard_clip(bends, looping, fps, out),
         Smoothing::Spring { half_life } => {
             let mut spring = SpringFollower::new(half_life);
             let dt = 1.0 / fps;

@@ -14,7 +14,7 @@ use crate::support::root;
 /// The library's layers, lowest first, and the top-level modules in each. A module may import
 /// from its own layer and the layers below it.
 const LAYERS: &[(&str, &[&str])] = &[
-    ("math", &["bend", "smoothing"]),
+    ("math", &["bend", "smoothing", "pops", "steady"]),
     (
         "model",
         &[
