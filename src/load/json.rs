@@ -157,7 +157,7 @@ const TYPE_WORDS: &[(&str, &str)] = &[
     ("enum YAxisFile", "\"up\" or \"down\""),
     (
         "enum SmoothingFile",
-        "one of \"none\", \"paper\", \"gaussian\", \"spring\"",
+        "one of \"none\", \"paper\", \"gaussian\", \"spring\", \"steady\"",
     ),
     ("enum MotionSpaceFile", "\"world\" or \"root\""),
     ("enum StrokeKindFile", "one of \"limb\", \"shape\", \"line\""),

@@ -81,6 +81,9 @@ pub enum Framing {
     Follow,
 }
 
+// The words of `--framing`.
+crate::words::words!(Framing, "framing", { Auto => "auto", Fit => "fit", Follow => "follow" });
+
 /// How a clip is drawn. `Default` gives the values written on each field.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RenderSettings {

@@ -1,6 +1,7 @@
 //! The steady smoothing of a clip or a game loop: each end joint's motion filtered before the
 //! frame rule, each hinge faded into its pair's arc over a band of angles and a few frames,
-//! and every bend guarded ([`crate::steady`] has the pieces and says why each is there).
+//! and every bend guarded ([`crate::smoothing::steady`] has the pieces and says why each is
+//! there).
 //!
 //! A hinge's two bones each keep their own series, bent toward the pair's as its arc fades
 //! in: at the limit both follow the pair's bend, and leaving it they start from it. Each bone
@@ -11,9 +12,9 @@ use glam::Vec2;
 
 use crate::anim::{self, Pose};
 use crate::rig2d::{ClipId, MotionSpace, Rig};
-use crate::steady::{self, MotionFollower, Steady};
+use crate::smoothing::steady::{self, MotionFollower, Steady};
 
-use super::{BoneFrame, FrameParts, FrameSolver, PairBlend, into_motion_space};
+use super::frame_rule::{BoneFrame, FrameParts, FrameSolver, PairBlend, into_motion_space};
 
 /// Each bone's target on one frame: its own bend, bent toward its hinge's pair bend by the
 /// pair's weight (the lower bone by its own hinge, then the parent by its child's).

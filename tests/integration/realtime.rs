@@ -3,8 +3,8 @@
 use glam::Vec2;
 use toonbend::solve::BoneFrame;
 use toonbend::{
-    ClipBends, MotionSpace, Pose, RealtimeBender, RealtimeOptions, RealtimeSmoothing, Rig, Smoothing,
-    SolveOptions, sample,
+    BendTuning, ClipBends, MotionSpace, Pose, RealtimeBender, RealtimeOptions, Rig, Smoothing, SolveOptions,
+    sample,
 };
 
 use crate::support::root;
@@ -26,17 +26,22 @@ fn solve_clip(rig: &Rig, clip: &str, smoothing: Smoothing, space: MotionSpace) -
     let options = SolveOptions {
         causal: true,
         smoothing: Some(smoothing),
-        motion_space: Some(space),
+        tuning: BendTuning {
+            motion_space: Some(space),
+            ..BendTuning::default()
+        },
         ..SolveOptions::default()
     };
     ClipBends::solve(rig, rig.clip_id(clip).unwrap(), &options)
 }
 
-fn realtime(smoothing: RealtimeSmoothing, space: MotionSpace) -> RealtimeOptions {
+fn realtime(smoothing: Smoothing, space: MotionSpace) -> RealtimeOptions {
     RealtimeOptions {
         smoothing,
-        motion_space: Some(space),
-        ..RealtimeOptions::default()
+        tuning: BendTuning {
+            motion_space: Some(space),
+            ..BendTuning::default()
+        },
     }
 }
 
@@ -58,7 +63,7 @@ fn causal_ticks_at_a_constant_step_are_the_causal_clip_solve() {
     for clip in ["walk", "kick"] {
         for space in [MotionSpace::World, MotionSpace::Root] {
             let want = solve_clip(&rig, clip, Smoothing::None, space);
-            let mut bender = RealtimeBender::new(&rig, realtime(RealtimeSmoothing::None, space));
+            let mut bender = RealtimeBender::new(&rig, realtime(Smoothing::None, space));
             assert_eq!(bender.bones(), want.bones());
             let mut hyper = [0usize; 2];
             for (t, pose) in clip_poses(&rig, clip).iter().enumerate() {
@@ -84,7 +89,7 @@ fn causal_ticks_at_a_constant_step_are_the_causal_clip_solve() {
 #[test]
 fn joints_from_an_engine_give_the_same_bends_as_poses() {
     let rig = legs();
-    let options = realtime(RealtimeSmoothing::None, MotionSpace::World);
+    let options = realtime(Smoothing::None, MotionSpace::World);
     let (mut from_pose, mut from_joints) = (
         RealtimeBender::new(&rig, options),
         RealtimeBender::new(&rig, options),
@@ -113,7 +118,7 @@ fn the_speed_follows_the_real_time_step() {
     // The same two poses a longer time apart: the same direction, a lower speed.
     let rig = legs();
     let poses = clip_poses(&rig, "walk");
-    let options = realtime(RealtimeSmoothing::None, MotionSpace::World);
+    let options = realtime(Smoothing::None, MotionSpace::World);
     let solve = |dt: f32| {
         let mut bender = RealtimeBender::new(&rig, options);
         bender.update(&poses[3], 0.01);
@@ -136,7 +141,7 @@ fn the_speed_follows_the_real_time_step() {
 fn a_tick_without_time_measures_no_motion() {
     let rig = legs();
     let poses = clip_poses(&rig, "walk");
-    let mut bender = RealtimeBender::new(&rig, realtime(RealtimeSmoothing::None, MotionSpace::World));
+    let mut bender = RealtimeBender::new(&rig, realtime(Smoothing::None, MotionSpace::World));
     bender.update(&poses[2], 1.0 / 24.0);
     for dt in [0.0, -1.0, f32::NAN] {
         assert!(bender.update(&poses[3], dt).iter().all(|c| c.bend == 0.0));
@@ -162,7 +167,7 @@ fn the_spring_at_a_constant_step_is_the_clip_spring() {
     let want = solve_clip(&rig, "kick", spring, MotionSpace::World);
     let mut bender = RealtimeBender::new(
         &rig,
-        realtime(RealtimeSmoothing::Spring { half_life: 0.05 }, MotionSpace::World),
+        realtime(Smoothing::Spring { half_life: 0.05 }, MotionSpace::World),
     );
     for (t, pose) in clip_poses(&rig, "kick").iter().enumerate() {
         let got = bender.update(pose, 1.0 / rig.fps()).to_vec();
@@ -186,8 +191,8 @@ fn the_spring_smooths_the_raw_bends() {
         }
         toonbend::BendStats::of(&series[poses.len()..], false)
     };
-    let raw = run(RealtimeSmoothing::None);
-    let spring = run(RealtimeSmoothing::Spring { half_life: 0.06 });
+    let raw = run(Smoothing::None);
+    let spring = run(Smoothing::Spring { half_life: 0.06 });
     assert!(spring.max_jump < raw.max_jump, "{spring:?} vs {raw:?}");
     assert!(spring.sign_flips <= raw.sign_flips, "{spring:?} vs {raw:?}");
 }
@@ -197,10 +202,7 @@ fn the_paper_rule_one_tick_late_is_the_clip_paper_rule() {
     let rig = legs();
     for clip in ["walk", "kick"] {
         let want = solve_clip(&rig, clip, Smoothing::Paper, MotionSpace::World);
-        let mut bender = RealtimeBender::new(
-            &rig,
-            realtime(RealtimeSmoothing::PaperDelayed, MotionSpace::World),
-        );
+        let mut bender = RealtimeBender::new(&rig, realtime(Smoothing::Paper, MotionSpace::World));
         assert_eq!(bender.latency(), 1);
         let poses = clip_poses(&rig, clip);
         let frames = poses.len();
@@ -228,7 +230,7 @@ fn the_paper_rule_one_tick_late_is_the_clip_paper_rule() {
 #[test]
 fn deformers_bend_the_art_and_keep_the_joints() {
     let rig = legs();
-    let mut bender = RealtimeBender::new(&rig, realtime(RealtimeSmoothing::None, MotionSpace::World));
+    let mut bender = RealtimeBender::new(&rig, realtime(Smoothing::None, MotionSpace::World));
     assert!(bender.deformers(&rig).is_empty(), "nothing before the first tick");
     let thigh = rig.bone_id("thigh").unwrap();
     let mut bowed = 0;
@@ -254,4 +256,75 @@ fn deformers_bend_the_art_and_keep_the_joints() {
         }
     }
     assert!(bowed > 3);
+}
+
+#[test]
+fn the_gaussian_looks_ahead_and_is_refused() {
+    let rig = legs();
+    let err = RealtimeBender::try_new(&rig, realtime(Smoothing::GAUSSIAN, MotionSpace::World))
+        .expect_err("a Gaussian window needs the frames ahead");
+    assert_eq!(err.smoothing, Smoothing::GAUSSIAN);
+    assert!(err.to_string().contains("cannot run tick by tick"), "{err}");
+    for smoothing in [Smoothing::None, Smoothing::Paper, Smoothing::SPRING] {
+        let bender = RealtimeBender::try_new(&rig, realtime(smoothing, MotionSpace::World)).unwrap();
+        assert_eq!(
+            bender.latency(),
+            u32::from(smoothing == Smoothing::Paper),
+            "{smoothing}"
+        );
+    }
+}
+
+#[test]
+#[should_panic(expected = "gaussian:3 smoothing looks at frames ahead")]
+fn new_panics_on_a_smoothing_that_looks_ahead() {
+    let _ = RealtimeBender::new(
+        &legs(),
+        realtime(Smoothing::Gaussian { sigma: 3.0 }, MotionSpace::World),
+    );
+}
+
+#[test]
+fn the_hyperextension_blend_in_real_time_is_the_causal_clip_blend() {
+    let text = std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap();
+    let rig = Rig::from_json(&text).unwrap();
+    let tuning = BendTuning {
+        hyper_blend: Some(12f32.to_radians()),
+        ..BendTuning::default()
+    };
+    let options = SolveOptions {
+        causal: true,
+        smoothing: Some(Smoothing::None),
+        tuning,
+        ..SolveOptions::default()
+    };
+    let want = ClipBends::solve(&rig, rig.clip_id("walk").unwrap(), &options);
+    let mut bender = RealtimeBender::new(
+        &rig,
+        RealtimeOptions {
+            smoothing: Smoothing::None,
+            tuning,
+        },
+    );
+    let mut blended = 0;
+    for (t, pose) in clip_poses(&rig, "walk").iter().enumerate() {
+        let got = bender.update(pose, 1.0 / rig.fps()).to_vec();
+        if t == 0 {
+            continue;
+        }
+        for (k, &b) in want.bones().iter().enumerate() {
+            let w = want.get(t, b).unwrap();
+            assert_same(t, &got[k], w, rig.bone(b).name());
+            match (got[k].pair_blend, w.pair_blend) {
+                (None, None) => {}
+                (Some(g), Some(w)) => {
+                    assert!((g.weight - w.weight).abs() < 1e-5, "frame {t}: {g:?} vs {w:?}");
+                    assert!((g.bend - w.bend).abs() < 1e-5, "frame {t}: {g:?} vs {w:?}");
+                    blended += 1;
+                }
+                (g, w) => panic!("frame {t}, {}: {g:?} vs {w:?}", rig.bone(b).name()),
+            }
+        }
+    }
+    assert!(blended > 0, "some ticks of the walk come near a knee's limit");
 }

@@ -13,7 +13,7 @@
 //!   curve's lobes faster than the frames sample them: a guard limits how fast a bend may change
 //!   and makes a change of sign pass through a small bend ([`guard_step`], [`guard_clip`]).
 //!
-//! Depends on nothing above [`crate::pops`].
+//! Depends on [`crate::pops`] alone.
 
 use glam::Vec2;
 
