@@ -38,7 +38,7 @@ use crate::words::{Named, WordError};
 /// The words (`FromStr`, `Display`) are those of the rig file's `smoothing` field, with an
 /// optional parameter after a colon: `none`, `paper`, `gaussian` (sigma 1.5 frames),
 /// `gaussian:SIGMA` (in frames), `spring` (a 40 ms half-life), `spring:HALF_LIFE_S` (in
-/// seconds), `steady` (a motion window of sigma 1.5 frames), `steady:SIGMA` (in frames). A
+/// seconds), `steady` (a motion window of sigma 2 frames), `steady:SIGMA` (in frames). A
 /// parameter must be a number above 0.
 ///
 /// ```
@@ -89,8 +89,8 @@ impl Smoothing {
     pub const GAUSSIAN: Smoothing = Smoothing::Gaussian { sigma: 1.5 };
     /// The default spring, the word `spring`: a 40 ms half-life.
     pub const SPRING: Smoothing = Smoothing::Spring { half_life: 0.04 };
-    /// The default steady smoothing, the word `steady`: a motion window of sigma 1.5 frames.
-    pub const STEADY: Smoothing = Smoothing::Steady(Steady { sigma: 1.5 });
+    /// The default steady smoothing, the word `steady`: a motion window of sigma 2 frames.
+    pub const STEADY: Smoothing = Smoothing::Steady(Steady { sigma: 2.0 });
 
     /// Smooths one bone's bends over a whole clip into `out`. `fps` is the clip's, for the
     /// spring's time step.
@@ -533,7 +533,7 @@ mod tests {
         let message = |s: &str| s.parse::<Smoothing>().unwrap_err().to_string();
         assert_eq!(
             message("smooth"),
-            "unknown smoothing \"smooth\"; possible values: none, paper, gaussian, spring"
+            "unknown smoothing \"smooth\"; possible values: none, paper, gaussian, spring, steady"
         );
         assert_eq!(
             message("gaussian:0"),

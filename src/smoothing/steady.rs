@@ -31,13 +31,13 @@ pub const GUARD_ZERO: f32 = 0.9 * POP_FLIP;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Steady {
     /// The whole-clip motion filter: a Gaussian window over the end joint's frame-to-frame
-    /// motion, its standard deviation in frames. Default 1.5.
+    /// motion, its standard deviation in frames. Default 2.
     pub sigma: f32,
 }
 
 impl Default for Steady {
     fn default() -> Steady {
-        Steady { sigma: 1.5 }
+        Steady { sigma: 2.0 }
     }
 }
 
@@ -48,11 +48,11 @@ impl Steady {
     /// Seconds over which the pair's arc fades in or out at the least: 3 frames at 24 fps.
     pub const BLEND_SECONDS: f32 = 3.0 / 24.0;
 
-    /// The causal motion filter's time constant in seconds, at a clip's `fps`: two thirds of
-    /// the whole-clip window's sigma (a lag of one frame at 24 fps with the default sigma).
+    /// The causal motion filter's time constant in seconds, at a clip's `fps`: one frame, so
+    /// that the filtered motion lags the joint by about one frame.
     #[must_use]
     pub fn lag_seconds(&self, fps: f32) -> f32 {
-        (2.0 / 3.0) * self.sigma / fps
+        1.0 / fps
     }
 }
 
@@ -247,8 +247,11 @@ mod tests {
     fn the_guard_passes_through_small_bends_and_keeps_to_its_rate() {
         // A C-curve that becomes a bow the other way in one frame.
         let dt = 1.0 / 24.0;
-        let y = guard_step(40.0 * DEG, -40.0 * DEG, dt);
+        let y = guard_step(12.0 * DEG, -40.0 * DEG, dt);
         assert!((y + GUARD_ZERO).abs() < 1e-6, "{}", y.to_degrees());
+        // From further out the rate stops it short of zero.
+        let y = guard_step(40.0 * DEG, -40.0 * DEG, dt);
+        assert!((y - 13.0 * DEG).abs() < 1e-5, "{}", y.to_degrees());
         let y = guard_step(0.0, 60.0 * DEG, dt);
         assert!((y - 27.0 * DEG).abs() < 1e-5, "{}", y.to_degrees());
         // Within the limits the target is met.
@@ -259,7 +262,8 @@ mod tests {
 
     #[test]
     fn a_guarded_clip_does_not_pop_and_keeps_a_held_bend() {
-        let bends: Vec<f32> = [0.0, 70.0, 70.0, 70.0, 70.0, -60.0, -60.0, -60.0, -60.0, 5.0]
+        let bends: Vec<f32> = [&[0.0; 2][..], &[70.0; 8], &[-60.0; 8], &[5.0; 2]]
+            .concat()
             .iter()
             .map(|d| d * DEG)
             .collect();
@@ -269,8 +273,10 @@ mod tests {
             guard_clip(&bends, looping, 24.0, &mut out);
             assert_eq!(count_pops(&out, looping, 24.0), 0, "{looping}: {out:?}");
             // The held bends are reached: it limits the change, not the bend.
-            let most = out.iter().fold(0.0f32, |m, b| m.max(b.abs()));
-            assert!(most > 60.0 * DEG, "{}", most.to_degrees());
+            let (most, least) = out
+                .iter()
+                .fold((0.0f32, 0.0f32), |(m, l), &b| (m.max(b), l.min(b)));
+            assert!(most > 69.0 * DEG && least < -59.0 * DEG, "{out:?}");
         }
     }
 

@@ -6,7 +6,8 @@
 //! A hinge's two bones each keep their own series, bent toward the pair's as its arc fades
 //! in: at the limit both follow the pair's bend, and leaving it they start from it. Each bone
 //! reports the bend of its own arc; the pair's arc, into which both bones' art is blended by
-//! [`PairBlend::weight`], has the lower bone's bend.
+//! [`PairBlend::weight`], has the lower bone's bend, and at a weight of 1 the lower bone is
+//! [`BoneFrame::hyperextended`].
 
 use glam::Vec2;
 
@@ -35,7 +36,10 @@ fn targets(parts: &[FrameParts], weights: &[f32], out: &mut [f32]) {
 
 /// The cells of one frame from its parts, weights and guarded bends: each bone's own solution
 /// and bend, and where a hinge's weight is above 0 the pair's arc blended into both of its
-/// bones with the lower bone's bend.
+/// bones with the lower bone's bend. At a weight of 1 the lower bone is marked hyperextended:
+/// both bones are then drawn on the pair's one arc alone, as the paper draws a pair at its
+/// limit. The parent still reports the bend of its own arc, which its guard keeps continuous
+/// (within a few degrees of the pair's there, as it follows the pair's bend).
 fn cells(parts: &[FrameParts], weights: &[f32], bends: &[f32], out: &mut [BoneFrame]) {
     for (k, p) in parts.iter().enumerate() {
         out[k] = BoneFrame {
@@ -54,7 +58,10 @@ fn cells(parts: &[FrameParts], weights: &[f32], bends: &[f32], out: &mut [BoneFr
                 bend: bends[k],
             };
             out[k].pair_blend = Some(pair);
-            if let Some(pk) = parent {
+            out[k].hyperextended = weights[k] >= 1.0;
+            // A parent with a hinge of its own keeps its cell for that hinge's pair (the
+            // deformers read a cell's blend as its own hinge's).
+            if let Some(pk) = parent.filter(|&pk| parts[pk].pair.is_none()) {
                 out[pk].pair_blend = Some(pair);
             }
         }

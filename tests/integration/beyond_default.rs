@@ -1,5 +1,7 @@
-//! The options beyond the paper leave its method alone: with no option given, the walker's
-//! frames are byte for byte the PNGs rendered before any of them existed.
+//! The options beyond the paper leave its method alone: with the paper's smoothing and no other
+//! option, the walker's frames are byte for byte the PNGs rendered before any of them existed.
+//! (The paper's method was the default then; the steady smoothing is now, and `--smoothing
+//! paper` keeps the paper's exact rule.)
 //!
 //! `tests/golden/default_walker_*.png` were written by `toonbend still builtin:walker --clip C
 //! --frame N --size 160x160` at the commit before the options were added. The comparison is
@@ -9,7 +11,7 @@
 use std::process::Command;
 
 use toonbend::render::{ClipRenderer, PngCompression, RenderSettings, encode_png};
-use toonbend::{Rig, SolveOptions};
+use toonbend::{Rig, Smoothing, SolveOptions};
 
 use crate::support::root;
 
@@ -28,7 +30,7 @@ fn walker() -> Rig {
 }
 
 #[test]
-fn default_options_render_the_reference_bytes() {
+fn the_papers_options_render_the_reference_bytes() {
     let rig = walker();
     let settings = RenderSettings {
         width: SIDE,
@@ -37,17 +39,21 @@ fn default_options_render_the_reference_bytes() {
     };
     for (clip, frame) in CASES {
         let id = rig.clip_id(clip).unwrap();
-        let renderer = ClipRenderer::new(&rig, id, &SolveOptions::default(), &settings).unwrap();
+        let paper = SolveOptions {
+            smoothing: Some(Smoothing::Paper),
+            ..SolveOptions::default()
+        };
+        let renderer = ClipRenderer::new(&rig, id, &paper, &settings).unwrap();
         let png = encode_png(&renderer.frame_pixmap(frame).unwrap(), PngCompression::Fast).unwrap();
         assert!(
             png == reference(clip, frame),
-            "{clip} frame {frame}: the default render differs from tests/golden/default_walker_{clip}_{frame}.png"
+            "{clip} frame {frame}: the paper's render differs from tests/golden/default_walker_{clip}_{frame}.png"
         );
     }
 }
 
 #[test]
-fn the_still_command_without_options_draws_the_reference_pixels() {
+fn the_still_command_with_the_papers_smoothing_draws_the_reference_pixels() {
     let dir = root().join("target/cli-tests/beyond_default");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -56,7 +62,7 @@ fn the_still_command_without_options_draws_the_reference_pixels() {
         let o = Command::new(env!("CARGO_BIN_EXE_toonbend"))
             .args(["still", "builtin:walker", "--clip", clip, "--frame"])
             .arg(frame.to_string())
-            .args(["--size", "160x160", "-o"])
+            .args(["--size", "160x160", "--smoothing", "paper", "-o"])
             .arg(&out)
             .output()
             .unwrap();

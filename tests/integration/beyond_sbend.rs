@@ -4,7 +4,7 @@
 use glam::Vec2;
 
 use toonbend::geom::{DeformedFrame, PreparedRig, distance_to_polyline};
-use toonbend::{BoneDeform, ClipBends, Rig, SolveOptions, anim, solve};
+use toonbend::{BoneDeform, ClipBends, Rig, Smoothing, SolveOptions, anim, solve};
 
 use crate::support::root;
 
@@ -93,15 +93,17 @@ fn own_arcs(bends: &ClipBends, t: usize, upper: toonbend::BoneId, lower: toonben
 #[test]
 fn sbend_limbs_are_smooth_at_the_middle_joint_and_keep_every_joint() {
     let rig = walker();
-    let sbend = SolveOptions {
-        sbend: true,
+    // Against the paper's own arcs (its smoothing, its hard switch at a hinge's limit).
+    let plain = SolveOptions {
+        smoothing: Some(Smoothing::Paper),
         ..SolveOptions::default()
     };
+    let sbend = SolveOptions { sbend: true, ..plain };
     let (mut checked, mut paper_kinks) = (0, 0);
     for clip in ["walk", "run", "throw"] {
         let id = rig.clip_id(clip).unwrap();
         let (paper, bent) = (
-            ClipBends::solve(&rig, id, &SolveOptions::default()),
+            ClipBends::solve(&rig, id, &plain),
             ClipBends::solve(&rig, id, &sbend),
         );
         assert_eq!(
@@ -234,29 +236,38 @@ fn opposite_bends_draw_an_s_and_like_bends_a_c() {
 fn sbend_leaves_lone_bones_and_hyperextended_pairs_on_their_arcs() {
     let rig = walker();
     let id = rig.clip_id("walk").unwrap();
-    let bent = ClipBends::solve(
-        &rig,
-        id,
-        &SolveOptions {
-            sbend: true,
-            ..SolveOptions::default()
-        },
-    );
-    let mut hyper = 0;
-    for t in 0..bent.frames() {
-        let pose = anim::sample(&rig, Some(id), t as f32);
-        let d = bent.deformers(&rig, &pose, t);
-        for b in rig.bone_ids() {
-            let limb = LIMBS.iter().any(|l| [l.1, l.2].contains(&rig.bone(b).name()));
-            let h = bent.get(t, b).is_some_and(|c| c.hyperextended);
-            hyper += usize::from(h);
-            assert_eq!(
-                d[b.index()].span.is_some(),
-                limb && !h,
-                "{} frame {t}",
-                rig.bone(b).name()
-            );
+    // With the paper's smoothing and the default one, which fades the knee into the pair's
+    // arc and marks only the lower bone hyperextended once it is whole.
+    for smoothing in [Smoothing::Paper, Smoothing::STEADY] {
+        let bent = ClipBends::solve(
+            &rig,
+            id,
+            &SolveOptions {
+                sbend: true,
+                smoothing: Some(smoothing),
+                ..SolveOptions::default()
+            },
+        );
+        let mut hyper = 0;
+        for t in 0..bent.frames() {
+            let pose = anim::sample(&rig, Some(id), t as f32);
+            let d = bent.deformers(&rig, &pose, t);
+            for b in rig.bone_ids() {
+                let name = rig.bone(b).name();
+                let limb = LIMBS.iter().find(|l| [l.1, l.2].contains(&name));
+                // A limb whose lower bone is hyperextended is drawn on the pair's one arc.
+                let h = limb.is_some_and(|l| {
+                    let lower = rig.bone_id(l.2).unwrap();
+                    bent.get(t, lower).is_some_and(|c| c.hyperextended)
+                });
+                hyper += usize::from(h);
+                assert_eq!(
+                    d[b.index()].span.is_some(),
+                    limb.is_some() && !h,
+                    "{smoothing}: {name} frame {t}"
+                );
+            }
         }
+        assert!(hyper > 0, "{smoothing}: the walk's knees reach their limit");
     }
-    assert!(hyper > 0, "the walk's knees reach their limit");
 }

@@ -1,9 +1,18 @@
-//! The hyperextension blend: an option that fades a hinge into its pair's one arc before the
-//! limit, leaving the paper's hard switch as the default.
+//! The hyperextension blend: an option of the paper's smoothing that fades a hinge into its
+//! pair's one arc before the limit, instead of the paper's hard switch. (The default steady
+//! smoothing fades every hinge in by its own rule: `steady.rs`.)
 
-use toonbend::{BendTuning, ClipBends, Rig, SolveOptions};
+use toonbend::{BendTuning, ClipBends, Rig, Smoothing, SolveOptions};
 
 use crate::support::root;
+
+/// The paper's smoothing, which the blend is an option of.
+fn paper() -> SolveOptions {
+    SolveOptions {
+        smoothing: Some(Smoothing::Paper),
+        ..SolveOptions::default()
+    }
+}
 
 fn walker() -> Rig {
     let text = std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap();
@@ -14,7 +23,7 @@ fn walker() -> Rig {
 fn without_the_option_nothing_blends() {
     let rig = walker();
     let walk = rig.clip_id("walk").unwrap();
-    let bends = ClipBends::solve(&rig, walk, &SolveOptions::default());
+    let bends = ClipBends::solve(&rig, walk, &paper());
     for t in 0..bends.frames() {
         for &b in bends.bones() {
             assert!(bends.get(t, b).unwrap().pair_blend.is_none());
@@ -26,13 +35,13 @@ fn without_the_option_nothing_blends() {
 fn the_blend_rises_toward_the_limit_and_keeps_the_switch() {
     let rig = walker();
     let walk = rig.clip_id("walk").unwrap();
-    let plain = ClipBends::solve(&rig, walk, &SolveOptions::default());
+    let plain = ClipBends::solve(&rig, walk, &paper());
     let options = SolveOptions {
         tuning: BendTuning {
             hyper_blend: Some(12f32.to_radians()),
             ..BendTuning::default()
         },
-        ..SolveOptions::default()
+        ..paper()
     };
     let blended = ClipBends::solve(&rig, walk, &options);
     let shin = rig.bone_id("shin_l").unwrap();
@@ -65,7 +74,7 @@ fn a_blended_deformer_lies_between_the_own_and_the_pair_arcs() {
             hyper_blend: Some(12f32.to_radians()),
             ..BendTuning::default()
         },
-        ..SolveOptions::default()
+        ..paper()
     };
     let bends = ClipBends::solve(&rig, walk, &options);
     let shin = rig.bone_id("shin_l").unwrap();

@@ -186,9 +186,12 @@ fn every_frame_of_a_clip_keeps_the_knee_closed_bent_and_straight() {
         let radius = 0.5 * 13.35 * renderer.scale() - 1.0;
         assert!(radius > 3.0, "{radius}");
         for t in 0..renderer.frames() {
-            let (pose, _, _) = renderer.deform(t).unwrap();
+            let (_, deformers, _) = renderer.deform(t).unwrap();
             let pixmap = renderer.frame_pixmap(t).unwrap();
-            let knee = map(renderer.transform(t), pose.bone(shin).start);
+            // Where the knee is drawn: the joint itself on the bones' own arcs, carried off it
+            // where the pair's one arc is blended in (the arc bulges past the joint).
+            let drawn = deformers[shin.index()].map(glam::Vec2::ZERO);
+            let knee = map(renderer.transform(t), drawn);
             let pixels = disc(&pixmap, knee, radius);
             assert!(!pixels.is_empty());
             let off = pixels.iter().filter(|c| !close(**c, FILL, 2)).count();
