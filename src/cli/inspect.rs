@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::Context as _;
 
-use toonbend::{BendStats, ClipBends};
+use toonbend::{BendKind, BendStats, BoneFrame, ClipBends};
 
 use super::common::{BendFlags, choose_clip, load_rig};
 
@@ -27,7 +27,9 @@ pub struct InspectArgs {
     /// Output format.
     #[arg(long, default_value = "table")]
     format: Format,
-    /// Print per bone the mean and largest |bend|, sign flips and largest jump per cycle.
+    /// Print per bone the mean and largest |bend|, sign flips, pops and the largest jump over
+    /// the clip (a pop: the drawn bend changes sign with 10 degrees or more on both sides, or
+    /// by more than 30 degrees per 1/24 s; a looping clip counts its wrap).
     #[arg(long)]
     summary: bool,
     #[command(flatten)]
@@ -110,13 +112,27 @@ fn rows(out: &mut dyn Write, rig: &toonbend::Rig, bends: &ClipBends, format: For
                     format!("{:.4}", s.factor),
                     format!("{:.4}", s.raw),
                     format!("{:.3}", c.bend.to_degrees()),
-                    s.kind.as_str().to_string(),
+                    drawn_kind(c).as_str().to_string(),
                 ])?;
             }
         }
         Ok(())
     };
     write_rows(out, &COLUMNS, &mut each, format)
+}
+
+/// The kind of the bend drawn (after smoothing and overrides), so that the column never
+/// contradicts `bend_deg`: still where the bone did not move and nothing bends it.
+fn drawn_kind(c: &BoneFrame) -> BendKind {
+    if c.bend > 0.0 {
+        BendKind::Convex
+    } else if c.bend < 0.0 {
+        BendKind::Concave
+    } else if c.solution.kind == BendKind::Still {
+        BendKind::Still
+    } else {
+        BendKind::None
+    }
 }
 
 fn summary(
@@ -132,14 +148,18 @@ fn summary(
         "max_abs_bend_deg",
         "sign_flips",
         "visible_flips",
+        "pops",
         "max_jump_deg",
         "hyper_frames",
     ];
-    let mut each = |emit: &mut dyn FnMut(&[String; 7]) -> io::Result<()>| {
+    let mut each = |emit: &mut dyn FnMut(&[String; 8]) -> io::Result<()>| {
         for &b in bends.bones() {
-            let s = BendStats::of(&bends.series(b), looping);
+            let s = BendStats::of(&bends.series(b), looping, rig.fps());
+            // Frames drawn on a hyperextended pair's one arc (with the steady smoothing, a
+            // parent is drawn there when its lower bone's pair weight is whole).
+            let on_pair = |c: &BoneFrame| c.hyperextended || c.pair_blend.is_some_and(|p| p.weight >= 1.0);
             let hyper = (0..bends.frames())
-                .filter(|&t| bends.get(t, b).is_some_and(|c| c.hyperextended))
+                .filter(|&t| bends.get(t, b).is_some_and(on_pair))
                 .count();
             emit(&[
                 rig.bone(b).name().to_string(),
@@ -147,6 +167,7 @@ fn summary(
                 format!("{:.2}", s.max_abs.to_degrees()),
                 s.sign_flips.to_string(),
                 s.visible_flips.to_string(),
+                s.pops.to_string(),
                 format!("{:.2}", s.max_jump.to_degrees()),
                 hyper.to_string(),
             ])?;

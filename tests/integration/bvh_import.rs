@@ -394,7 +394,7 @@ fn the_cmu_walk_imports_and_bends() {
     eprintln!("limb  mean|bend|  max|bend|  sign flips  hyperextended frames  (degrees, {frames} frames)");
     for (side, limb, name) in &imported.report.limbs {
         let b = rig.bone_id(name).unwrap();
-        let s = BendStats::of(&bends.series(b), false);
+        let s = BendStats::of(&bends.series(b), false, rig.fps());
         let hyper = (0..bends.frames())
             .filter(|&t| bends.get(t, b).unwrap().hyperextended)
             .count();

@@ -189,7 +189,7 @@ fn the_spring_smooths_the_raw_bends() {
             bender.update(pose, 1.0 / 24.0);
             series.push(bender.bend(thigh));
         }
-        toonbend::BendStats::of(&series[poses.len()..], false)
+        toonbend::BendStats::of(&series[poses.len()..], false, 24.0)
     };
     let raw = run(Smoothing::None);
     let spring = run(Smoothing::Spring { half_life: 0.06 });
