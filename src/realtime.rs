@@ -32,6 +32,9 @@ pub struct RealtimeOptions {
     pub smoothing: Smoothing,
     /// The bend settings replaced, as for a clip ([`SolveOptions::tuning`](crate::SolveOptions::tuning)).
     pub tuning: BendTuning,
+    /// [`RealtimeBender::deformers`] turns the art at the end of each bent limb with it, as a
+    /// clip's do by default ([`SolveOptions::follow_ends`](crate::SolveOptions::follow_ends)).
+    pub follow_ends: bool,
 }
 
 impl Default for RealtimeOptions {
@@ -40,6 +43,7 @@ impl Default for RealtimeOptions {
         RealtimeOptions {
             smoothing: Smoothing::STEADY,
             tuning: BendTuning::default(),
+            follow_ends: true,
         }
     }
 }
@@ -111,6 +115,7 @@ pub struct RealtimeBender {
     /// bones too: all of it, tick by tick (the smoothers are then unused).
     steady: Option<SteadyTicker>,
     deformers: Vec<BoneDeform>,
+    follow_ends: bool,
     ticks: u64,
 }
 
@@ -157,6 +162,7 @@ impl RealtimeBender {
             smoothers: vec![smoother; nb],
             steady,
             deformers: Vec::with_capacity(n),
+            follow_ends: options.follow_ends,
             ticks: 0,
         })
     }
@@ -332,6 +338,9 @@ impl RealtimeBender {
             |b| column[b.index()].map(|k| out[k]),
             &mut self.deformers,
         );
+        if self.follow_ends {
+            solve::turn_end_art(rig, pose, &mut self.deformers);
+        }
         &self.deformers
     }
 }

@@ -24,6 +24,8 @@ pub use deform::{BoneDeform, deformers_into};
 pub use frame_rule::{BoneFrame, PairBlend, hinge_is_hyperextended};
 pub(crate) use frame_rule::{FrameSolver, into_motion_space};
 pub use options::{BendTuning, SolveOptions};
-pub use shape::{SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends};
+pub use shape::{
+    SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends, turn_end_art,
+};
 pub use stats::BendStats;
 pub(crate) use steady::SteadyTicker;

@@ -65,6 +65,7 @@ fn ticks_after_the_first_allocate_nothing() {
     assert!(allocations(|| drop(std::hint::black_box(vec![1u8; 64]))) > 0);
 
     let smoothings = [
+        Smoothing::STEADY,
         Smoothing::None,
         Smoothing::Spring { half_life: 0.04 },
         Smoothing::Paper,
@@ -77,6 +78,7 @@ fn ticks_after_the_first_allocate_nothing() {
                     motion_space: Some(space),
                     ..BendTuning::default()
                 },
+                follow_ends: true,
             };
             let mut bender = RealtimeBender::new(&rig, options);
             let mut pose = Pose::default();

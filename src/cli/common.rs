@@ -158,6 +158,20 @@ pub struct BendFlags {
     /// drawing, not the limbs' bends).
     #[arg(long)]
     pub bend_torso: bool,
+    /// The rigid art at the end of a bent limb (a hand, a shoe): `follow` (the default) turns
+    /// it about the wrist or ankle by the limb's end tangent, `rigid` carries it by its bone,
+    /// as the paper does.
+    #[arg(long, value_name = "MODE", default_value = "follow")]
+    pub end_art: EndArt,
+}
+
+/// `--end-art`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum EndArt {
+    /// Turned by the bent limb's end tangent.
+    Follow,
+    /// Carried by its bone.
+    Rigid,
 }
 
 /// `--curve`: a curve by its word, or `table:FILE`, a table read from a file once the flags
@@ -254,6 +268,7 @@ impl BendFlags {
             straight: false,
             sbend: self.sbend,
             bend_torso: self.bend_torso,
+            follow_ends: self.end_art == EndArt::Follow,
         })
     }
 }

@@ -122,11 +122,12 @@ fn rows(out: &mut dyn Write, rig: &toonbend::Rig, bends: &ClipBends, format: For
 }
 
 /// The kind of the bend drawn (after smoothing and overrides), so that the column never
-/// contradicts `bend_deg`: still where the bone did not move and nothing bends it.
+/// contradicts `bend_deg`: a bend printed as 0.000 is none (still where the bone did not move).
 fn drawn_kind(c: &BoneFrame) -> BendKind {
-    if c.bend > 0.0 {
+    let printed = (c.bend.to_degrees() * 1000.0).round();
+    if printed > 0.0 {
         BendKind::Convex
-    } else if c.bend < 0.0 {
+    } else if printed < 0.0 {
         BendKind::Concave
     } else if c.solution.kind == BendKind::Still {
         BendKind::Still

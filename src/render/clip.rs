@@ -9,6 +9,7 @@ use super::stage::StagePlan;
 use crate::anim::Pose;
 use crate::geom::{DeformedFrame, PreparedRig};
 use crate::rig2d::{ClipId, Rig};
+use crate::smoothing::Smoothing;
 use crate::solve::{BoneDeform, ClipBends, SolveOptions};
 
 /// A clip solved and framed, ready to draw any of its frames.
@@ -48,11 +49,15 @@ impl<'r> ClipRenderer<'r> {
         settings.check()?;
         let prepared = PreparedRig::new(rig)?;
         let bends = ClipBends::solve(rig, clip, options);
-        let own = if *options == SolveOptions::default() {
-            None
-        } else {
-            Some(ClipBends::solve(rig, clip, &SolveOptions::default()))
+        // The camera is surveyed on one solve whatever the options, so that rows drawn with
+        // different options line up: the paper's (its smoothing, rigid end art), on which
+        // every frame was framed before the steady smoothing became the default.
+        let survey = SolveOptions {
+            smoothing: Some(Smoothing::Paper),
+            follow_ends: false,
+            ..SolveOptions::default()
         };
+        let own = (*options != survey).then(|| ClipBends::solve(rig, clip, &survey));
         let own = own.as_ref().unwrap_or(&bends);
         let (camera, stage) = Camera::survey(rig, clip, &prepared, own, settings);
         Ok(ClipRenderer {

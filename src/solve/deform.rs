@@ -4,7 +4,7 @@
 use glam::Vec2;
 
 use crate::anim::{BonePose, Pose};
-use crate::bend::{ArcFrame, BoneArc};
+use crate::bend::{self, ArcFrame, BoneArc};
 use crate::rig2d::{BoneId, Rig};
 use crate::sbend::CurveSpan;
 
@@ -114,7 +114,50 @@ impl BoneDeform {
     }
 }
 
+impl BoneDeform {
+    /// The direction in which the bone's line is drawn at `local`, bent: the derivative of
+    /// [`BoneDeform::map`] along the bone (not of unit length). On the bone's own arc it runs
+    /// along the arc's tangent; a pair's arc, whose chord is not the bone's, carries the
+    /// bone's direction as its mapping carries any (see [`BoneArc::carry`]).
+    #[must_use]
+    pub fn direction(&self, local: Vec2) -> Vec2 {
+        let straight = self.pose.to_world(local);
+        let axis = self.pose.axis();
+        let along = |arc: &BoneArc| arc.carry(straight, axis);
+        let own = match &self.span {
+            None => along(&self.arc),
+            Some(span) => {
+                let d = straight - self.arc.point(0.0, 0.0);
+                span.frame(d.dot(self.arc.axis()), d.dot(self.arc.normal()))
+                    .tangent
+            }
+        };
+        match self.blend {
+            None => own,
+            Some((pair, w)) => own.lerp(along(&pair), w),
+        }
+    }
+}
+
 impl BoneArc {
+    /// Where the arc mapping carries a direction `d` (world space, on the straight bone) at the
+    /// point `straight`: its derivative there. Along the chord the mapping runs along the
+    /// arc's tangent, `(R + v) k / L` times as fast (the arc is longer than its chord); across
+    /// it, along the arc's normal at the same speed.
+    #[must_use]
+    pub fn carry(&self, straight: Vec2, d: Vec2) -> Vec2 {
+        let j1 = self.point(0.0, 0.0);
+        let (u, v) = (
+            (straight - j1).dot(self.axis()),
+            (straight - j1).dot(self.normal()),
+        );
+        let f = self.frame(u, v);
+        let k = self.bend();
+        // (R + v) k / L with R = L / (2 sin(k/2)), through sinc so that k = 0 gives 1.
+        let speed = 1.0 / bend::sinc(0.5 * k) + v * k / self.length().max(f32::MIN_POSITIVE);
+        d.dot(self.axis()) * speed * f.tangent + d.dot(self.normal()) * f.normal
+    }
+
     /// Bends a point given in world space on the straight bone: its `(u, v)` are read off the
     /// chord, then mapped onto the arc.
     #[must_use]

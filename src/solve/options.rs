@@ -53,8 +53,9 @@ impl BendTuning {
     }
 }
 
-/// Choices that change a clip's solve from the rig's own settings. `Default` keeps the rig's.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// Choices that change a clip's solve from the rig's own settings. `Default` keeps the rig's,
+/// and turns the art at the ends of bent limbs with them ([`SolveOptions::follow_ends`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolveOptions {
     /// The bend settings replaced (`b_max`, `v_max`, the curve, the motion space, the
     /// hyperextension blend).
@@ -74,4 +75,23 @@ pub struct SolveOptions {
     /// (see [`bend_torso`](super::bend_torso)). `false`: the spine drawn rigid, as in the
     /// paper.
     pub bend_torso: bool,
+    /// Turns the rigid art at the end of each bent limb (a hand, a shoe) by the limb's end
+    /// tangent, about the joint (see [`turn_end_art`](super::turn_end_art)): the default, so
+    /// that a wrist or an ankle has no corner at a large bend. `false`: the art is carried
+    /// rigidly by its bone, as in the paper.
+    pub follow_ends: bool,
+}
+
+impl Default for SolveOptions {
+    fn default() -> SolveOptions {
+        SolveOptions {
+            tuning: BendTuning::default(),
+            smoothing: None,
+            causal: false,
+            straight: false,
+            sbend: false,
+            bend_torso: false,
+            follow_ends: true,
+        }
+    }
 }

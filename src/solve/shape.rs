@@ -1,9 +1,12 @@
 //! Shapes beyond the paper's one arc per bone, applied to a frame's deformers after the solve
 //! (options the paper names as future work in its section 7): S- and C-bends across limb
-//! chains, and the torso bent along the line of action. Neither changes a bend or moves a
-//! joint; with both off the deformers are the paper's.
+//! chains, the torso bent along the line of action, and the rigid art at a bent limb's end
+//! turned with it. None changes a bend or moves a joint; with all off the deformers are the
+//! paper's.
 
-use crate::anim::Pose;
+use glam::Vec2;
+
+use crate::anim::{BonePose, Pose};
 use crate::bend::BoneArc;
 use crate::line_of_action::{LineOfAction, line_from, spine_chain, support_weights};
 use crate::rig2d::{BoneId, Rig};
@@ -20,6 +23,8 @@ pub struct Shaping {
     pub sbend: bool,
     /// The spine bent along the line of action ([`bend_torso`]).
     pub bend_torso: bool,
+    /// A hand or a shoe turned by its bent limb's end tangent ([`turn_end_art`]).
+    pub follow_ends: bool,
 }
 
 impl Shaping {
@@ -33,6 +38,7 @@ impl Shaping {
             Shaping {
                 sbend: options.sbend,
                 bend_torso: options.bend_torso,
+                follow_ends: options.follow_ends,
             }
         }
     }
@@ -51,6 +57,10 @@ impl Shaping {
         }
         if self.sbend {
             apply_sbends(rig, pose, cell, out);
+        }
+        // Last: it reads the limbs' curves as the other shapes leave them.
+        if self.follow_ends {
+            turn_end_art(rig, pose, out);
         }
     }
 }
@@ -171,5 +181,63 @@ pub fn bend_torso(rig: &Rig, pose: &Pose, out: &mut [BoneDeform]) {
     for (b, bend) in torso_bends(rig, pose) {
         let bp = pose.bone(b);
         out[b.index()].arc = BoneArc::new(bp.start, bp.end, 1.0, bend);
+    }
+}
+
+/// A turn smaller than this (radians) is rounding, not a bend: the art is left as it is.
+const MIN_TURN: f32 = 1e-5;
+
+/// The turn at the end of a bent limb that the rigid art of `bone` follows, and the joint it
+/// turns about: for a bone that does not bend, the nearest bendable ancestor's drawn curve at
+/// its end, measured from its chord, where the bones between start at that end. `None` where
+/// the bone bends, hangs from no bendable bone, starts elsewhere, or the limb does not turn.
+fn end_turn(rig: &Rig, pose: &Pose, bone: BoneId, out: &[BoneDeform]) -> Option<(Vec2, f32)> {
+    let mut child = bone;
+    loop {
+        if rig.bone(child).bend().is_some() {
+            return None;
+        }
+        let parent = rig.bone(child).parent()?;
+        if rig.bone(parent).bend().is_none() {
+            child = parent;
+            continue;
+        }
+        let (pp, joint) = (pose.bone(parent), pose.bone(child).start);
+        if pp.end.distance(joint) > 1e-4 * pp.length().max(1e-3) {
+            return None;
+        }
+        let tangent = out[parent.index()].direction(Vec2::new(rig.bone(parent).length(), 0.0));
+        let turn = pp.axis().angle_to(tangent);
+        return (turn.abs() > MIN_TURN).then_some((joint, turn));
+    }
+}
+
+/// Turns the rigid art at the end of each bent limb, a hand or a shoe (a bone that does not
+/// bend, with its children), about the joint it hangs from by the angle the limb's drawn curve
+/// turns there from its chord: half the bend, on the paper's arc. The wrist and the ankle then
+/// meet the limb without a kink at large bends. The joint stays where the skeleton puts it;
+/// the art's far end moves with the turn.
+pub fn turn_end_art(rig: &Rig, pose: &Pose, out: &mut [BoneDeform]) {
+    for b in rig.bone_ids() {
+        let Some((joint, turn)) = end_turn(rig, pose, b, out) else {
+            continue;
+        };
+        if !turn.is_finite() {
+            continue;
+        }
+        let spin = Vec2::from_angle(turn);
+        let bp = pose.bone(b);
+        let (start, end) = (
+            joint + spin.rotate(bp.start - joint),
+            joint + spin.rotate(bp.end - joint),
+        );
+        let d = &mut out[b.index()];
+        d.pose = BonePose {
+            start,
+            end,
+            angle: bp.angle + turn,
+            stretch: bp.stretch,
+        };
+        d.arc = BoneArc::new(start, end, 1.0, 0.0);
     }
 }

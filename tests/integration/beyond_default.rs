@@ -1,7 +1,7 @@
-//! The options beyond the paper leave its method alone: with the paper's smoothing and no other
-//! option, the walker's frames are byte for byte the PNGs rendered before any of them existed.
-//! (The paper's method was the default then; the steady smoothing is now, and `--smoothing
-//! paper` keeps the paper's exact rule.)
+//! The options beyond the paper leave its method alone: with the paper's smoothing and rigid
+//! end art, the walker's frames are byte for byte the PNGs rendered before any of them
+//! existed. (The paper's method was the default then; the steady smoothing and end art that
+//! follows the limb are now, and `--smoothing paper --end-art rigid` draws the paper's way.)
 //!
 //! `tests/golden/default_walker_*.png` were written by `toonbend still builtin:walker --clip C
 //! --frame N --size 160x160` at the commit before the options were added. The comparison is
@@ -42,6 +42,7 @@ fn the_papers_options_render_the_reference_bytes() {
         let id = rig.clip_id(clip).unwrap();
         let paper = SolveOptions {
             smoothing: Some(Smoothing::Paper),
+            follow_ends: false,
             ..SolveOptions::default()
         };
         let renderer = ClipRenderer::new(&rig, id, &paper, &settings).unwrap();
@@ -63,7 +64,15 @@ fn the_still_command_with_the_papers_smoothing_draws_the_reference_pixels() {
         let o = Command::new(env!("CARGO_BIN_EXE_toonbend"))
             .args(["still", "builtin:walker", "--clip", clip, "--frame"])
             .arg(frame.to_string())
-            .args(["--size", "160x160", "--smoothing", "paper", "-o"])
+            .args([
+                "--size",
+                "160x160",
+                "--smoothing",
+                "paper",
+                "--end-art",
+                "rigid",
+                "-o",
+            ])
             .arg(&out)
             .output()
             .unwrap();

@@ -29,6 +29,7 @@ mod cli_parallel;
 mod cli_render;
 #[cfg(feature = "cli")]
 mod curves_cli;
+mod end_art;
 #[cfg(feature = "render")]
 mod export;
 mod format_doc;
@@ -40,6 +41,7 @@ mod hyper_blend;
 #[cfg(feature = "render")]
 mod joints;
 mod line_of_action;
+mod no_pops;
 mod properties;
 mod realtime;
 mod regressions;

@@ -42,6 +42,7 @@ fn realtime(smoothing: Smoothing, space: MotionSpace) -> RealtimeOptions {
             motion_space: Some(space),
             ..BendTuning::default()
         },
+        ..RealtimeOptions::default()
     }
 }
 
@@ -194,7 +195,10 @@ fn the_spring_smooths_the_raw_bends() {
     let raw = run(Smoothing::None);
     let spring = run(Smoothing::Spring { half_life: 0.06 });
     assert!(spring.max_jump < raw.max_jump, "{spring:?} vs {raw:?}");
-    assert!(spring.sign_flips <= raw.sign_flips, "{spring:?} vs {raw:?}");
+    // Flips an eye catches (both sides 2 degrees or more) and pops; the spring may leave
+    // more flips between bends of a degree or so, as it lingers near zero.
+    assert!(spring.visible_flips < raw.visible_flips, "{spring:?} vs {raw:?}");
+    assert!(spring.pops < raw.pops, "{spring:?} vs {raw:?}");
 }
 
 #[test]
@@ -304,6 +308,7 @@ fn the_hyperextension_blend_in_real_time_is_the_causal_clip_blend() {
         RealtimeOptions {
             smoothing: Smoothing::None,
             tuning,
+            ..RealtimeOptions::default()
         },
     );
     let mut blended = 0;

@@ -1,0 +1,216 @@
+//! Bends that never pop, by default (issue 13): on the walker's walk, run and throw, on a
+//! quadruped written apart from it and on the CMU walk, whole-clip, `--causal` and in the
+//! real-time bender at a jittered 60 Hz, with the bend kept; and `--smoothing paper` exactly
+//! as the paper's rule printed its bends before.
+//!
+//! A pop ([`toonbend::pops`]): a step where the drawn bend changes sign with 10 degrees or more
+//! on both sides, or changes faster than 30 degrees per 1/24 s.
+
+use toonbend::bvh::{Bvh, ImportOptions, import};
+use toonbend::pops::{self, PopCounter};
+use toonbend::{ClipBends, Pose, RealtimeBender, RealtimeOptions, Rig, Smoothing, SolveOptions, sample_into};
+
+use crate::support::root;
+
+fn rig(path: &str) -> Rig {
+    Rig::from_json(&std::fs::read_to_string(root().join(path)).unwrap()).unwrap()
+}
+
+/// The clips of the goal: the walker's three, the quadruped's trot, and the CMU walk when
+/// `TOONBEND_MOCAP_DIR` names its directory (said aloud when it does not).
+fn clips() -> Vec<(String, Rig, String)> {
+    let walker = rig("examples/walk_cycle/walker.json");
+    let mut out: Vec<(String, Rig, String)> = ["walk", "run", "throw"]
+        .iter()
+        .map(|c| (format!("walker {c}"), walker.clone(), c.to_string()))
+        .collect();
+    out.push((
+        "quadruped trot".into(),
+        rig("examples/quadruped/quadruped.json"),
+        "trot".into(),
+    ));
+    match std::env::var_os("TOONBEND_MOCAP_DIR") {
+        None => eprintln!("note: TOONBEND_MOCAP_DIR is unset; the CMU walk is left out of the pop counts"),
+        Some(dir) => {
+            let text =
+                std::fs::read_to_string(std::path::Path::new(&dir).join("cmu_07_01_walk.bvh")).unwrap();
+            let options = ImportOptions {
+                first_frame: 1,
+                ..ImportOptions::default()
+            };
+            let imported = import(&Bvh::parse(&text).unwrap(), &options).unwrap();
+            let cmu = Rig::from_json(&imported.to_json()).unwrap();
+            let clip = cmu.clip(cmu.default_clip().unwrap()).name().to_string();
+            out.push(("CMU 07_01 walk".into(), cmu, clip));
+        }
+    }
+    out
+}
+
+/// Pops over every bendable bone, the mean |bend| over them, and the largest change in a frame.
+fn measure(rig: &Rig, clip: &str, options: &SolveOptions) -> (usize, f32, f32) {
+    let id = rig.clip_id(clip).unwrap();
+    let looping = rig.clip(id).looping();
+    let bends = ClipBends::solve(rig, id, options);
+    let (mut popped, mut mean, mut jump) = (0, 0.0, 0.0f32);
+    for &b in bends.bones() {
+        let s = bends.series(b);
+        popped += pops::count_pops(&s, looping, rig.fps());
+        mean += s.iter().map(|x| x.abs()).sum::<f32>() / s.len() as f32 / bends.bones().len() as f32;
+        for (a, next) in pops::steps(&s, looping) {
+            jump = jump.max((next - a).abs());
+        }
+    }
+    (popped, mean, jump)
+}
+
+fn smoothing(s: Smoothing, causal: bool) -> SolveOptions {
+    SolveOptions {
+        smoothing: Some(s),
+        causal,
+        ..SolveOptions::default()
+    }
+}
+
+#[test]
+fn the_default_does_not_pop_and_keeps_the_bend() {
+    for (name, rig, clip) in clips() {
+        let (paper_pops, paper_mean, _) = measure(&rig, &clip, &smoothing(Smoothing::Paper, false));
+        let (popped, mean, jump) = measure(&rig, &clip, &SolveOptions::default());
+        let (causal_pops, causal_mean, _) = measure(
+            &rig,
+            &clip,
+            &SolveOptions {
+                causal: true,
+                ..SolveOptions::default()
+            },
+        );
+        eprintln!(
+            "{name}: paper {paper_pops} pops, mean {:.1}; default {popped} pops, {:.0}% kept; causal {causal_pops}, {:.0}%",
+            paper_mean.to_degrees(),
+            100.0 * mean / paper_mean,
+            100.0 * causal_mean / paper_mean
+        );
+        assert!(
+            paper_pops > 0,
+            "{name}: the paper's rule pops here, so the test means something"
+        );
+        assert_eq!(popped, 0, "{name}: pops with the default");
+        assert_eq!(causal_pops, 0, "{name}: pops with --causal");
+        assert!(mean >= 0.85 * paper_mean, "{name}: {mean} kept of {paper_mean}");
+        assert!(
+            causal_mean >= 0.85 * paper_mean,
+            "{name}: causal {causal_mean} of {paper_mean}"
+        );
+        assert!(
+            jump <= 30f32.to_radians(),
+            "{name}: a jump of {} degrees",
+            jump.to_degrees()
+        );
+    }
+}
+
+#[test]
+fn the_real_time_bender_does_not_pop_at_a_jittered_60_hz() {
+    for (name, rig, clip) in clips() {
+        let id = rig.clip_id(&clip).unwrap();
+        let (_, paper_mean, _) = measure(&rig, &clip, &smoothing(Smoothing::Paper, false));
+        let mut bender = RealtimeBender::new(&rig, RealtimeOptions::default());
+        let mut counters = vec![PopCounter::default(); bender.bones().len()];
+        let (mut pose, mut time, mut seed, mut sum, mut ticks) = (Pose::default(), 0.0f32, 7u32, 0.0, 0);
+        // Three cycles of a loop, or the clip once.
+        let cycles = if rig.clip(id).looping() { 3.0 } else { 1.0 };
+        while time < cycles * rig.clip(id).frames() as f32 / rig.fps() {
+            // 60 Hz give or take half a tick, from a small deterministic generator.
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let dt = (0.5 + (seed >> 8) as f32 / (1u32 << 24) as f32) / 60.0;
+            time += dt;
+            sample_into(&rig, Some(id), time * rig.fps(), &mut pose);
+            for (c, cell) in counters.iter_mut().zip(bender.update(&pose, dt)) {
+                c.push(cell.bend, dt);
+                sum += cell.bend.abs();
+            }
+            ticks += 1;
+        }
+        let popped: usize = counters.iter().map(|c| c.pops).sum();
+        let mean = sum / (ticks * counters.len()) as f32;
+        eprintln!(
+            "{name}: {popped} pops in {ticks} ticks, {:.0}% kept",
+            100.0 * mean / paper_mean
+        );
+        assert_eq!(popped, 0, "{name}: pops in real time");
+        assert!(mean >= 0.85 * paper_mean, "{name}: {mean} kept of {paper_mean}");
+    }
+}
+
+#[test]
+fn a_hinge_fades_into_its_pair_over_frames_and_is_whole_at_its_limit() {
+    // The walker's far knee leaves its limit between frames 2 and 3: the paper's pair arc
+    // gives way to two arcs of other signs there, in one frame.
+    let walker = rig("examples/walk_cycle/walker.json");
+    let walk = walker.clip_id("walk").unwrap();
+    let paper = ClipBends::solve(&walker, walk, &smoothing(Smoothing::Paper, false));
+    let steady = ClipBends::solve(&walker, walk, &SolveOptions::default());
+    let shin = walker.bone_id("shin_r").unwrap();
+    let weight = |t: usize| steady.get(t, shin).unwrap().pair_blend.map_or(0.0, |p| p.weight);
+    assert!(paper.get(2, shin).unwrap().hyperextended && !paper.get(3, shin).unwrap().hyperextended);
+    for t in 0..steady.frames() {
+        if paper.get(t, shin).unwrap().hyperextended {
+            assert_eq!(weight(t), 1.0, "frame {t}: at the limit the pair is whole");
+        }
+        let next = (t + 1) % steady.frames();
+        assert!(
+            (weight(next) - weight(t)).abs() <= 1.0 / 3.0 + 1e-6,
+            "frame {t}: the pair's weight jumps from {} to {}",
+            weight(t),
+            weight(next)
+        );
+    }
+    assert!(
+        weight(3) > 0.0 && weight(3) < 1.0,
+        "frame 3 fades out of the pair"
+    );
+}
+
+/// `toonbend inspect builtin:walker --clip C --format csv --smoothing paper` against the rows
+/// the paper's rule printed before the steady smoothing existed, `tests/data/inspect/*.csv`
+/// (written by `toonbend inspect builtin:walker --clip C --format csv` at commit 6445469, when
+/// the paper's rule was the default). Every number is the same text; the `kind` column now
+/// names the drawn bend's side, so it is checked against `bend_deg` instead.
+#[cfg(feature = "cli")]
+#[test]
+fn the_papers_smoothing_prints_the_papers_bends_exactly() {
+    for clip in ["walk", "run", "throw"] {
+        let out = crate::support::toonbend(&[
+            "inspect",
+            "builtin:walker",
+            "--clip",
+            clip,
+            "--format",
+            "csv",
+            "--smoothing",
+            "paper",
+        ]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let now = String::from_utf8(out.stdout).unwrap();
+        let path = root().join(format!("tests/data/inspect/walker_{clip}_paper.csv"));
+        let before = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(now.lines().count(), before.lines().count(), "{clip}: rows");
+        for (i, (n, b)) in now.lines().zip(before.lines()).enumerate() {
+            let (n, b): (Vec<&str>, Vec<&str>) = (n.split(',').collect(), b.split(',').collect());
+            assert_eq!(n[..10], b[..10], "{clip} row {i}");
+            if i == 0 {
+                assert_eq!(n[10], "kind");
+                continue;
+            }
+            let bend: f32 = n[9].parse().unwrap();
+            let want = match () {
+                _ if bend > 0.0 => "convex",
+                _ if bend < 0.0 => "concave",
+                _ if b[10] == "still" => "still",
+                _ => "none",
+            };
+            assert_eq!(n[10], want, "{clip} row {i}: the kind of a bend of {bend}");
+        }
+    }
+}
