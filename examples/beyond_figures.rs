@@ -11,9 +11,20 @@ use toonbend::encode::{PngCompression, encode_png};
 use toonbend::figure::SideBySide;
 use toonbend::geom::SpeedLineSettings;
 use toonbend::render::{ClipRenderer, RenderSettings};
-use toonbend::{BendTuning, Rig, SolveOptions};
+use toonbend::{BendTuning, Rig, Smoothing, SolveOptions};
 
 const CELL: u32 = 320;
+
+/// The paper's method, which each option is set beside: its smoothing, and the art at a
+/// limb's end carried rigidly (the defaults are now the steady smoothing and end art that
+/// follows the limb).
+fn paper() -> SolveOptions {
+    SolveOptions {
+        smoothing: Some(Smoothing::Paper),
+        follow_ends: false,
+        ..SolveOptions::default()
+    }
+}
 
 /// One picture: a clip's frame drawn twice.
 struct Picture {
@@ -44,7 +55,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             labels: ["paper: an arc per bone", "--sbend"],
             options: SolveOptions {
                 sbend: true,
-                ..SolveOptions::default()
+                ..paper()
             },
             settings: |_| {},
             right: None,
@@ -57,11 +68,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             clip: "run",
             frame: 6,
             labels: ["--overlay line-of-action", "--bend-torso"],
-            options: SolveOptions::default(),
+            options: paper(),
             settings: |s| s.overlays.line_of_action = true,
             right: Some(SolveOptions {
                 bend_torso: true,
-                ..SolveOptions::default()
+                ..paper()
             }),
             focus: &["torso", "hips"],
         },
@@ -72,7 +83,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             clip: "throw",
             frame: 19,
             labels: ["paper", "--motion-lines"],
-            options: SolveOptions::default(),
+            options: paper(),
             settings: |s| s.overlays.motion_lines = Some(SpeedLineSettings::default()),
             right: None,
             focus: &[],
@@ -90,7 +101,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     hyper_blend: Some(20f32.to_radians()),
                     ..BendTuning::default()
                 },
-                ..SolveOptions::default()
+                ..paper()
             },
             settings: |_| {},
             right: None,
@@ -105,7 +116,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (p.settings)(&mut with);
         let (paper, option) = match p.right {
             None => (
-                ClipRenderer::new(&rig, clip, &SolveOptions::default(), &plain)?,
+                ClipRenderer::new(&rig, clip, &paper(), &plain)?,
                 ClipRenderer::new(&rig, clip, &p.options, &with)?,
             ),
             Some(right) => (

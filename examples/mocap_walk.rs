@@ -63,8 +63,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     };
     let plain = ClipRenderer::new(&rig, clip, &flat, &settings)?;
     let mut failure = None;
-    let sheet = compose_sheet(&frames, &style, |frame, straight, w, h| {
-        let r = if straight { &plain } else { &bent };
+    // Row 0 is the style's "straight", row 1 its "bent".
+    let sheet = compose_sheet(&frames, &style, |frame, row, w, h| {
+        let r = if row == 0 { &plain } else { &bent };
         r.frame_pixmap(frame).unwrap_or_else(|e| {
             failure = Some(e);
             Pixmap::new(w, h).expect("a cell the sheet could allocate")

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use toonbend::encode::{EncodeError, PngCompression, encode_png};
 use toonbend::figure::{self, CurvePlot, FigureError, SheetLayout, SheetStyle};
-use toonbend::{ClipBends, ClipId, Rig, SolveOptions};
+use toonbend::{ClipBends, ClipId, Rig, Smoothing, SolveOptions};
 
 use super::common::{BUILTIN_WALKER, BendFlags, bad_input, choose_clip, load_rig};
 use super::output::{Size, check_extension, check_output, parse_size, write_file};
@@ -27,6 +27,17 @@ pub struct CompareArgs {
     /// Frames in the sheet, evenly spaced over one cycle.
     #[arg(long, default_value_t = 10)]
     count: usize,
+    /// Frames in one row of the sheet: more wrap into a further band of rows below (default:
+    /// every frame in one row).
+    #[arg(long, value_name = "N")]
+    per_row: Option<usize>,
+    /// A row drawn with the paper's exact method (`--smoothing paper --end-art rigid`) between
+    /// the straight row and the bent one.
+    #[arg(long)]
+    paper_row: bool,
+    /// A faint ghost of the straight limbs behind the bent ones, in each bent row of the sheet.
+    #[arg(long)]
+    ghost: bool,
     /// The size of one cell (one frame) in the sheet and the GIF. Default: a sheet 1600 px wide
     /// and GIF cells of 256x320.
     #[arg(long, value_name = "WxH", value_parser = parse_size)]
@@ -144,6 +155,9 @@ pub fn compare(a: &CompareArgs) -> anyhow::Result<()> {
     }
     let rig = load_rig(&a.rig)?;
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
+    if a.per_row == Some(0) {
+        return Err(bad_input("--per-row must be at least 1"));
+    }
     let options = a.bend.options()?;
     let jobs = Jobs {
         rig: &rig,
@@ -151,7 +165,13 @@ pub fn compare(a: &CompareArgs) -> anyhow::Result<()> {
         options,
         force: a.force,
     };
-    jobs.sheet(&a.output, a.count, a.size)?;
+    let look = SheetLook {
+        count: a.count,
+        per_row: a.per_row.unwrap_or(0),
+        paper_row: a.paper_row,
+        ghost: a.ghost,
+    };
+    jobs.sheet(&a.output, &look, a.size)?;
     if let Some(gif) = &a.gif {
         jobs.gif(gif, a.size.unwrap_or(GIF_CELL))?;
     }
@@ -184,6 +204,36 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
     jobs.sweep(&a.output, a.frame, &a.b_max, a.size)
 }
 
+/// What a comparison sheet shows, beside its bends.
+struct SheetLook {
+    /// Frames, evenly spaced over a cycle.
+    count: usize,
+    /// Frames per row (0: all in one).
+    per_row: usize,
+    /// A row of the paper's exact method between the straight row and the bent one.
+    paper_row: bool,
+    /// Ghosts of the straight limbs in the bent rows.
+    ghost: bool,
+}
+
+/// The paper's exact method: its smoothing, the art at a limb's end carried rigidly.
+fn papers_method() -> SolveOptions {
+    SolveOptions {
+        smoothing: Some(Smoothing::Paper),
+        follow_ends: false,
+        ..SolveOptions::default()
+    }
+}
+
+/// How a figure's bends are made, for its title: the paper's method, or the smoothing's word.
+fn method(options: &SolveOptions, smoothing: Smoothing) -> String {
+    if smoothing == Smoothing::Paper && !options.follow_ends {
+        "the paper\u{2019}s method".to_string()
+    } else {
+        format!("{smoothing} smoothing")
+    }
+}
+
 /// The figures of one clip, written where asked.
 struct Jobs<'a> {
     rig: &'a Rig,
@@ -193,15 +243,28 @@ struct Jobs<'a> {
 }
 
 impl Jobs<'_> {
-    fn sheet(&self, path: &Path, count: usize, cell: Option<Size>) -> anyhow::Result<()> {
-        let n = count.min(self.rig.clip(self.clip).frames() as usize);
-        let mut style = style_for(n, cell, false)?;
+    fn sheet(&self, path: &Path, look: &SheetLook, cell: Option<Size>) -> anyhow::Result<()> {
+        let n = look.count.min(self.rig.clip(self.clip).frames() as usize);
+        let per_row = if look.per_row == 0 { n } else { look.per_row.min(n) };
+        let mut style = style_for(per_row, cell, false)?;
+        style.per_band = per_row;
+        // The bent row says which smoothing it is drawn with when the paper's is beside it.
+        let smoothing = self.options.smoothing.unwrap_or(self.rig.global_bend().smoothing);
+        let mut rows = vec![figure::SheetRow::straight(&self.options)];
+        let what = if look.paper_row {
+            rows.push(figure::SheetRow::new("paper", &papers_method()).with_ghost(look.ghost));
+            rows.push(figure::SheetRow::new(&smoothing.to_string(), &self.options).with_ghost(look.ghost));
+            format!("straight, bent by the paper\u{2019}s method and by {smoothing} smoothing")
+        } else {
+            rows.push(figure::SheetRow::new("bent", &self.options).with_ghost(look.ghost));
+            format!("straight and bent ({})", method(&self.options, smoothing))
+        };
         style.title = Some(format!(
-            "{}: \u{201c}{}\u{201d} straight and bent",
+            "{}: \u{201c}{}\u{201d} {what}",
             self.rig.name().unwrap_or("rig"),
             self.rig.clip(self.clip).name()
         ));
-        let sheet = figure::comparison_sheet(self.rig, self.clip, &self.options, count, &style)
+        let sheet = figure::comparison_rows(self.rig, self.clip, &rows, look.count, &style)
             .map_err(|e| figure_error(e, "the comparison sheet"))?;
         self.write_png(path, &sheet)
     }
@@ -223,10 +286,12 @@ impl Jobs<'_> {
 
     fn sweep(&self, path: &Path, frame: usize, b_max: &[f32], cell: Option<Size>) -> anyhow::Result<()> {
         let mut style = style_for(b_max.len(), cell, true)?;
+        let smoothing = self.options.smoothing.unwrap_or(self.rig.global_bend().smoothing);
         style.title = Some(format!(
-            "{}: \u{201c}{}\u{201d} frame {frame} at several largest bends",
+            "{}: \u{201c}{}\u{201d} frame {frame} at several largest bends ({})",
             self.rig.name().unwrap_or("rig"),
-            self.rig.clip(self.clip).name()
+            self.rig.clip(self.clip).name(),
+            method(&self.options, smoothing)
         ));
         let sheet = figure::bmax_sweep(self.rig, self.clip, frame, &self.options, b_max, &style)
             .map_err(|e| figure_error(e, "the sweep"))?;
@@ -244,7 +309,7 @@ impl Jobs<'_> {
 
 /// The frame of `clip` whose bends are largest in sum: where a sweep shows most.
 fn liveliest_frame(rig: &Rig, clip: ClipId) -> usize {
-    let bends = ClipBends::solve(rig, clip, &SolveOptions::default());
+    let bends = ClipBends::solve(rig, clip, &papers_method());
     (0..bends.frames())
         .max_by(|&a, &b| {
             let sum = |t: usize| bends.bones().iter().map(|&k| bends.bend(t, k).abs()).sum::<f32>();
@@ -291,14 +356,27 @@ pub fn demo(a: &DemoArgs) -> anyhow::Result<()> {
         options: SolveOptions::default(),
         force: a.force,
     };
-    jobs(walk).sheet(&path(DEMO_FILES[0]), 10, None)?;
+    // Figure 3 as the README shows it: the straight walk, the paper's method and the default,
+    // large enough to read at a glance, with the straight limbs ghosted behind the bent ones.
+    let look = |count, per_row| SheetLook {
+        count,
+        per_row,
+        paper_row: true,
+        ghost: true,
+    };
+    jobs(walk).sheet(&path(DEMO_FILES[0]), &look(10, 5), None)?;
     jobs(walk).gif(&path(DEMO_FILES[1]), GIF_CELL)?;
-    jobs(run).sheet(&path(DEMO_FILES[2]), 8, None)?;
+    jobs(run).sheet(&path(DEMO_FILES[2]), &look(8, 8), None)?;
     let curves = figure::plot_curves(&CurvePlot::default()).map_err(|e| figure_error(e, "the curves"))?;
     let curves = encode_png(&curves, PngCompression::default()).context("encoding the curves")?;
     write_file(&path(DEMO_FILES[3]), &curves, a.force)?;
     println!("wrote {}", path(DEMO_FILES[3]).display());
+    // Figure 9 recreates the paper's: its method.
     let frame = liveliest_frame(&rig, walk);
-    jobs(walk).sweep(&path(DEMO_FILES[4]), frame, &[0.0, 30.0, 60.0, 120.0], None)?;
+    let paper = Jobs {
+        options: papers_method(),
+        ..jobs(walk)
+    };
+    paper.sweep(&path(DEMO_FILES[4]), frame, &[0.0, 30.0, 60.0, 120.0], None)?;
     Ok(())
 }

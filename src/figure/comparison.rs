@@ -1,12 +1,14 @@
 //! The paper's comparison figures drawn from a rig: Figure 3 (a cycle straight above the same
-//! cycle bent), its animated form (the two side by side), and Figure 9 (one frame at several
-//! largest bends). Each cell is a [`ClipRenderer`] frame framed on the character.
+//! cycle bent, or above several bent rows), its animated form (the two side by side), and
+//! Figure 9 (one frame at several largest bends). Each cell is a [`ClipRenderer`] frame framed
+//! on the character; a bent row may show a faint ghost of the straight limbs behind its own.
 
 use std::cell::RefCell;
 use std::io::Write;
 
 use tiny_skia::Pixmap;
 
+use super::ghost::Ghost;
 use super::{FigureError, SheetLayout, SheetStyle, SideBySide, SweepLayout};
 use super::{compose_sheet, compose_sweep};
 use crate::encode::{GifOptions, GifWriter};
@@ -67,7 +69,7 @@ impl FirstError {
 
 /// Figure 3: `count` evenly spaced frames of one cycle of `clip`, straight above bent with
 /// `bent` options, laid out by `style` (1600 px wide by default), rows labelled and frame
-/// numbers under the cells.
+/// numbers under the cells. [`comparison_rows`] draws other rows.
 ///
 /// # Errors
 /// [`FigureError`] for a layout that does not fit or a frame that does not render.
@@ -78,13 +80,93 @@ pub fn comparison_sheet(
     count: usize,
     style: &SheetStyle,
 ) -> Result<Pixmap, FigureError> {
+    let rows = [SheetRow::straight(bent), SheetRow::new("bent", bent)];
+    comparison_rows(rig, clip, &rows, count, style)
+}
+
+/// One row of a comparison sheet.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SheetRow {
+    /// The label at the row's left.
+    pub label: String,
+    /// How its cells are solved.
+    pub options: SolveOptions,
+    /// A faint ghost of the straight limbs behind the row's own, so that a bow reads against
+    /// the bone it bends from.
+    pub ghost: bool,
+}
+
+impl SheetRow {
+    /// A row labelled `label`, drawn with `options`, without a ghost.
+    #[must_use]
+    pub fn new(label: &str, options: &SolveOptions) -> SheetRow {
+        SheetRow {
+            label: label.to_string(),
+            options: *options,
+            ghost: false,
+        }
+    }
+
+    /// The straight row of the animation that `options` bend.
+    #[must_use]
+    pub fn straight(options: &SolveOptions) -> SheetRow {
+        let straight = SolveOptions {
+            straight: true,
+            ..*options
+        };
+        SheetRow::new("straight", &straight)
+    }
+
+    /// The same row with a ghost of the straight limbs (see [`SheetRow::ghost`]).
+    #[must_use]
+    pub fn with_ghost(mut self, ghost: bool) -> SheetRow {
+        self.ghost = ghost;
+        self
+    }
+}
+
+/// Figure 3 with any rows: `count` evenly spaced frames of one cycle of `clip` in each of
+/// `rows`, top to bottom, laid out by `style` (whose row labels are the rows'), and wrapped
+/// into bands of [`SheetStyle::per_band`] frames. Every row is framed alike, so a joint sits
+/// on the same pixel in each.
+///
+/// # Errors
+/// [`FigureError`] for a layout that does not fit or a frame that does not render.
+pub fn comparison_rows(
+    rig: &Rig,
+    clip: ClipId,
+    rows: &[SheetRow],
+    count: usize,
+    style: &SheetStyle,
+) -> Result<Pixmap, FigureError> {
     let frames = cycle_frames(rig.clip(clip).frames() as usize, count);
-    let layout = SheetLayout::new(frames.len(), style)?;
-    let pair = Pair::new(rig, clip, bent, layout.cell_w, layout.cell_h)?;
+    let style = SheetStyle {
+        rows: rows.iter().map(|r| r.label.clone()).collect(),
+        ..style.clone()
+    };
+    let layout = SheetLayout::new(frames.len(), &style)?;
+    let (w, h) = (layout.cell_w, layout.cell_h);
+    let settings = RenderSettings::cell(w, h);
+    let renderers = rows
+        .iter()
+        .map(|r| ClipRenderer::new(rig, clip, &r.options, &settings))
+        .collect::<Result<Vec<_>, _>>()?;
+    let ghosts = rows
+        .iter()
+        .map(|r| {
+            r.ghost
+                .then(|| Ghost::new(rig, clip, &r.options, w, h))
+                .transpose()
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let first = FirstError::new();
-    let sheet = compose_sheet(&frames, style, |frame, straight, w, h| {
-        let r = if straight { &pair.straight } else { &pair.bent };
-        first.cell(r.frame_pixmap(frame), w, h)
+    let sheet = compose_sheet(&frames, &style, |frame, row, w, h| {
+        let cell = renderers[row].frame_pixmap(frame);
+        let cell = match &ghosts[row] {
+            Some(ghost) => cell.and_then(|mut c| ghost.draw(frame, &mut c).map(|()| c)),
+            None => cell,
+        };
+        first.cell(cell, w, h)
     })?;
     first.finish(sheet)
 }

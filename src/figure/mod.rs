@@ -11,11 +11,12 @@
 pub mod comparison;
 pub mod curves;
 mod curves_plot;
+mod ghost;
 pub mod sheet;
 pub mod side_by_side;
 pub mod text;
 
-pub use comparison::{bmax_sweep, comparison_gif, comparison_sheet, cycle_frames};
+pub use comparison::{SheetRow, bmax_sweep, comparison_gif, comparison_rows, comparison_sheet, cycle_frames};
 pub use curves::{CurvePlot, CurveSeries};
 pub use curves_plot::{plot_curves, plot_curves_rgb};
 pub use sheet::{SheetLayout, SheetStyle, SweepLayout, compose_sheet, compose_sweep};

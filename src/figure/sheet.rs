@@ -1,5 +1,6 @@
-//! The Figure 3 sheet (a strip of frames, straight above bent) and the Figure 9 sweep (one frame
-//! at several `b_max` values side by side), laid out around cells that a closure renders.
+//! The Figure 3 sheet (a strip of frames in labelled rows: straight above bent, or more rows)
+//! and the Figure 9 sweep (one frame at several `b_max` values side by side), laid out around
+//! cells that a closure renders. A long strip may wrap into bands of rows, one under another.
 //!
 //! The layout is plain arithmetic ([`SheetLayout`], [`SweepLayout`]); the composition asks the
 //! closure for each cell at the layout's cell size and copies it into place.
@@ -35,6 +36,11 @@ pub struct SheetStyle {
     pub number_px: f32,
     /// An optional title above everything. Default none.
     pub title: Option<String>,
+    /// The sheet's rows, top to bottom: the label of each. Default `straight`, `bent`.
+    pub rows: Vec<String>,
+    /// Frames in one band of rows; the strip wraps into bands under one another. Default 0:
+    /// every frame in one band.
+    pub per_band: usize,
     /// Title size. Default 34.
     pub title_px: f32,
     /// Background. Default [`super::paper`] (`#f6f1e7`).
@@ -68,6 +74,8 @@ impl SheetStyle {
             label_px: (30.0 * k).max(9.0),
             number_px: (22.0 * k).max(8.0),
             title: None,
+            rows: vec!["straight".into(), "bent".into()],
+            per_band: 0,
             title_px: (34.0 * k).max(10.0),
             background: super::paper(),
             ink: super::ink(),
@@ -97,6 +105,10 @@ pub struct SheetLayout {
     pub height: u32,
     /// Cells per row.
     pub columns: u32,
+    /// Rows in a band (the style's rows).
+    pub rows: u32,
+    /// Bands of rows, one under another.
+    pub bands: u32,
     /// Cell width, as the closure is asked for.
     pub cell_w: u32,
     /// Cell height, as the closure is asked for.
@@ -109,23 +121,38 @@ pub struct SheetLayout {
     pub label_right: u32,
     /// Cell-to-cell step across.
     pub step_x: u32,
-    /// Row-to-row step down (cell, frame numbers and the gap between rows).
+    /// Row-to-row step down within a band (cell, frame numbers and the gap between rows).
     pub step_y: u32,
+    /// Band-to-band step down.
+    pub band_step: u32,
     /// Height under a cell that holds its frame number.
     pub number_h: u32,
 }
 
 impl SheetLayout {
-    /// The layout of `columns` frames in two rows.
-    pub fn new(columns: usize, style: &SheetStyle) -> Result<SheetLayout, FigureError> {
-        let columns = u32::try_from(columns)
+    /// The layout of `frames` frames in the style's rows, wrapped into bands of
+    /// [`SheetStyle::per_band`] frames.
+    pub fn new(frames: usize, style: &SheetStyle) -> Result<SheetLayout, FigureError> {
+        let frames = u32::try_from(frames)
             .ok()
             .filter(|&c| c > 0)
             .ok_or(FigureError::Empty("no frames"))?;
+        let rows = u32::try_from(style.rows.len())
+            .ok()
+            .filter(|&r| r > 0)
+            .ok_or(FigureError::Empty("no rows"))?;
+        let columns = match u32::try_from(style.per_band) {
+            Ok(0) | Err(_) => frames,
+            Ok(per) => per.min(frames),
+        };
+        let bands = frames.div_ceil(columns);
         check_aspect(style)?;
         let font = Font::ubuntu_light();
-        let label_w = ["straight", "bent", "frame"]
+        let label_w = style
+            .rows
             .iter()
+            .map(String::as_str)
+            .chain(["frame"])
             .map(|t| font.measure(t, style.label_px))
             .fold(0.0f32, f32::max)
             .ceil() as u32;
@@ -144,12 +171,17 @@ impl SheetLayout {
         let number_h = style.caption_height(style.number_px);
         let grid_top = style.margin + style.title_height();
         let step_y = cell_h + number_h + style.row_gap;
-        let height = grid_top + 2 * (cell_h + number_h) + style.row_gap + style.margin;
+        // A band is its rows; bands are kept apart by twice the gap between rows.
+        let band_h = rows * (cell_h + number_h) + (rows - 1) * style.row_gap;
+        let band_step = band_h + 3 * style.row_gap;
+        let height = grid_top + bands * band_h + (bands - 1) * 3 * style.row_gap + style.margin;
         check_side(style.width, height)?;
         Ok(SheetLayout {
             width: style.width,
             height,
             columns,
+            rows,
+            bands,
             cell_w,
             cell_h,
             grid_left,
@@ -157,17 +189,28 @@ impl SheetLayout {
             label_right,
             step_x: cell_w + style.gap,
             step_y,
+            band_step,
             number_h,
         })
     }
 
-    /// The top-left corner of the cell in `row` (0 straight, 1 bent) and `column`.
+    /// The top-left corner of the cell in `row` and `column`, counting rows down the whole
+    /// sheet: row `b * rows + r` is row `r` of band `b` (with the default rows and one band,
+    /// 0 straight and 1 bent).
     #[must_use]
     pub fn cell_origin(&self, row: u32, column: u32) -> (u32, u32) {
+        let (band, r) = (row / self.rows, row % self.rows);
         (
             self.grid_left + column * self.step_x,
-            self.grid_top + row * self.step_y,
+            self.grid_top + band * self.band_step + r * self.step_y,
         )
+    }
+
+    /// The sheet row and the column of the `i`th frame in `row` of the style's rows.
+    #[must_use]
+    pub fn place_of(&self, i: usize, row: u32) -> (u32, u32) {
+        let (band, column) = (i as u32 / self.columns, i as u32 % self.columns);
+        (band * self.rows + row, column)
     }
 
     /// The baseline of the frame numbers under `row`.
@@ -237,14 +280,15 @@ fn place(canvas: &mut Pixmap, cell: &Pixmap, x: u32, y: u32) {
     );
 }
 
-/// The Figure 3 sheet: `frames` left to right, straight above bent.
+/// The Figure 3 sheet: `frames` left to right in each of the style's rows (straight above
+/// bent by default), wrapped into bands of [`SheetStyle::per_band`] frames.
 ///
-/// `cell(frame, straight, cell_w, cell_h)` is called for the straight row first, then the bent
-/// row, and must return a pixmap of exactly `cell_w` x `cell_h`.
+/// `cell(frame, row, cell_w, cell_h)` is called row by row (`row` indexes the style's rows)
+/// and must return a pixmap of exactly `cell_w` x `cell_h`.
 pub fn compose_sheet(
     frames: &[usize],
     style: &SheetStyle,
-    mut cell: impl FnMut(usize, bool, u32, u32) -> Pixmap,
+    mut cell: impl FnMut(usize, usize, u32, u32) -> Pixmap,
 ) -> Result<Pixmap, FigureError> {
     let layout = SheetLayout::new(frames.len(), style)?;
     let mut canvas = new_pixmap(layout.width, layout.height)?;
@@ -254,11 +298,10 @@ pub fn compose_sheet(
     let label = TextStyle::new(style.label_px, style.ink).aligned(Align::Right);
     let number = TextStyle::new(style.number_px, style.muted).aligned(Align::Center);
     let caption = TextStyle::new(style.number_px, style.muted).aligned(Align::Right);
-    for (row, (name, straight)) in [("straight", true), ("bent", false)].into_iter().enumerate() {
-        let row = row as u32;
-        for (col, &frame) in frames.iter().enumerate() {
-            let col = col as u32;
-            let pix = cell(frame, straight, layout.cell_w, layout.cell_h);
+    for (r, name) in style.rows.iter().enumerate() {
+        for (i, &frame) in frames.iter().enumerate() {
+            let (row, col) = layout.place_of(i, r as u32);
+            let pix = cell(frame, r, layout.cell_w, layout.cell_h);
             check_cell(
                 || format!("the {name} cell of frame {frame}"),
                 &pix,
@@ -276,18 +319,24 @@ pub fn compose_sheet(
                 &number,
             );
         }
-        let (_, top) = layout.cell_origin(row, 0);
-        let mid = top as f32 + layout.cell_h as f32 / 2.0 + font.ascent(style.label_px) * 0.35;
-        font.draw(&mut canvas, name, layout.label_right as f32, mid, &label);
-        font.draw(
-            &mut canvas,
-            "frame",
-            layout.label_right as f32,
-            layout.number_baseline(row, style.number_px),
-            &caption,
-        );
+        for band in 0..layout.bands {
+            let row = band * layout.rows + r as u32;
+            let (_, top) = layout.cell_origin(row, 0);
+            let mid = top as f32 + layout.cell_h as f32 / 2.0 + font.ascent(style.label_px) * 0.35;
+            font.draw(&mut canvas, name, layout.label_right as f32, mid, &label);
+            font.draw(
+                &mut canvas,
+                "frame",
+                layout.label_right as f32,
+                layout.number_baseline(row, style.number_px),
+                &caption,
+            );
+        }
     }
-    draw_separators(&mut canvas, &layout, style);
+    for band in 0..layout.bands {
+        let cells = (frames.len() as u32 - band * layout.columns).min(layout.columns);
+        draw_separators(&mut canvas, &layout, style, band, cells);
+    }
     Ok(canvas)
 }
 
@@ -304,14 +353,16 @@ fn draw_title(canvas: &mut Pixmap, style: &SheetStyle, font: &Font) {
     }
 }
 
-/// One-pixel rules in the middle of the gaps between columns and between the rows.
-fn draw_separators(canvas: &mut Pixmap, layout: &SheetLayout, style: &SheetStyle) {
+/// One-pixel rules in the middle of the gaps between the first `cells` columns of `band` and
+/// between its rows.
+fn draw_separators(canvas: &mut Pixmap, layout: &SheetLayout, style: &SheetStyle, band: u32, cells: u32) {
     let line = (layout.width as f32 / BASE_WIDTH).round().max(1.0);
-    let (left, top) = layout.cell_origin(0, 0);
-    let right = left + layout.columns * layout.step_x - style.gap;
-    let bottom = top + layout.step_y + layout.cell_h + layout.number_h;
-    for col in 1..layout.columns {
-        let x = layout.cell_origin(0, col).0 as f32 - style.gap as f32 / 2.0 - line / 2.0;
+    let first = band * layout.rows;
+    let (left, top) = layout.cell_origin(first, 0);
+    let right = left + cells * layout.step_x - style.gap;
+    let bottom = top + (layout.rows - 1) * layout.step_y + layout.cell_h + layout.number_h;
+    for col in 1..cells {
+        let x = layout.cell_origin(first, col).0 as f32 - style.gap as f32 / 2.0 - line / 2.0;
         fill(
             canvas,
             x.round(),
@@ -321,15 +372,18 @@ fn draw_separators(canvas: &mut Pixmap, layout: &SheetLayout, style: &SheetStyle
             style.rule,
         );
     }
-    let y = (top + layout.cell_h + layout.number_h) as f32 + style.row_gap as f32 / 2.0 - line / 2.0;
-    fill(
-        canvas,
-        style.margin as f32,
-        y.round(),
-        (right - style.margin) as f32,
-        line,
-        style.rule,
-    );
+    for r in 1..layout.rows {
+        let (_, row_top) = layout.cell_origin(first + r, 0);
+        let y = row_top as f32 - style.row_gap as f32 / 2.0 - line / 2.0;
+        fill(
+            canvas,
+            style.margin as f32,
+            y.round(),
+            (right - style.margin) as f32,
+            line,
+            style.rule,
+        );
+    }
 }
 
 /// Where everything of a sweep goes.

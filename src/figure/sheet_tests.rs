@@ -1,9 +1,9 @@
 use super::*;
 
 /// A dummy cell: a flat colour from the frame and the row, a dark bar, and the frame number.
-fn dummy(frame: usize, straight: bool, w: u32, h: u32) -> Pixmap {
+fn dummy(frame: usize, row: usize, w: u32, h: u32) -> Pixmap {
     let mut p = Pixmap::new(w, h).unwrap();
-    p.fill(colour_of(frame, straight));
+    p.fill(colour_of(frame, row == 0));
     fill(
         &mut p,
         0.0,
@@ -79,7 +79,7 @@ fn the_sheet_is_the_size_of_its_layout_and_asks_for_the_layout_cells() {
     assert_eq!(asked.len(), 20);
     // Straight row first, then bent, each left to right.
     for (i, &(f, s, w, h)) in asked.iter().enumerate() {
-        assert_eq!((f, s), (FRAMES[i % 10], i < 10));
+        assert_eq!((f, s), (FRAMES[i % 10], usize::from(i >= 10)));
         assert_eq!((w, h), (layout.cell_w, layout.cell_h));
     }
     // Ten cells and their gaps fill the grid inside the margins and the label column.
@@ -225,7 +225,7 @@ fn the_sweep_places_and_labels_each_value() {
     let mut asked = Vec::new();
     let sweep = compose_sweep(&values, &style, |b, w, h| {
         asked.push(b);
-        dummy(b as usize, true, w, h)
+        dummy(b as usize, 0, w, h)
     })
     .unwrap();
     save("sweep_dummy.png", &sweep);
@@ -242,11 +242,53 @@ fn the_sweep_places_and_labels_each_value() {
     assert_eq!(sweep_label(0.0), "b_max = 0\u{b0} (straight)");
     assert_eq!(sweep_label(62.5), "b_max = 62.5\u{b0}");
     assert!(matches!(
-        compose_sweep(&[f32::NAN], &style, |b, w, h| dummy(b as usize, true, w, h)),
+        compose_sweep(&[f32::NAN], &style, |b, w, h| dummy(b as usize, 0, w, h)),
         Err(FigureError::BadAngle(_))
     ));
     assert!(matches!(
-        compose_sweep(&[], &style, |b, w, h| dummy(b as usize, true, w, h)),
+        compose_sweep(&[], &style, |b, w, h| dummy(b as usize, 0, w, h)),
         Err(FigureError::Empty(_))
     ));
+}
+
+#[test]
+fn rows_wrap_into_bands_of_the_rows_one_under_another() {
+    let mut style = SheetStyle::default();
+    style.rows = vec!["straight".into(), "paper".into(), "steady".into()];
+    style.per_band = 4;
+    let frames = [0, 3, 6, 9, 12, 15, 18];
+    let layout = SheetLayout::new(frames.len(), &style).unwrap();
+    assert_eq!((layout.columns, layout.rows, layout.bands), (4, 3, 2));
+    let mut asked = Vec::new();
+    let sheet = compose_sheet(&frames, &style, |f, r, w, h| {
+        asked.push((f, r));
+        dummy(f, r, w, h)
+    })
+    .unwrap();
+    save("sheet_bands.png", &sheet);
+    assert_eq!(asked.len(), 21);
+    assert_eq!((sheet.width(), sheet.height()), (1600, layout.height));
+    // Frame 12, the fifth, opens the second band: its straight cell under the first band's
+    // last row, a band gap lower.
+    let (row, col) = layout.place_of(4, 0);
+    assert_eq!((row, col), (3, 0));
+    let (x, y) = layout.cell_origin(row, col);
+    assert_eq!(rgb(&sheet, x + 2, y + 2), as_rgb(colour_of(12, true)));
+    let (_, last) = layout.cell_origin(2, 0);
+    assert!(y > last + layout.cell_h + layout.number_h + style.row_gap);
+    // The second band has three cells; the fourth place is empty.
+    let (x4, y4) = layout.cell_origin(3, 3);
+    assert_eq!(rgb(&sheet, x4 + 2, y4 + 2), as_rgb(style.background));
+    // Each row of each band is labelled.
+    for row in 0..6 {
+        let (_, top) = layout.cell_origin(row, 0);
+        let n = dark_pixels(
+            &sheet,
+            style.margin,
+            top,
+            layout.label_right + 2,
+            top + layout.cell_h,
+        );
+        assert!(n > 100, "row {row} label: {n} dark pixels");
+    }
 }

@@ -48,8 +48,18 @@ fn demo_writes_the_five_figures_and_will_not_overwrite_them() {
         assert!(dir.join(name).is_file(), "{name} written");
         assert!(said.contains(name), "demo says it wrote {name}");
     }
+    // Figure 3 large enough to read in the README: two bands of five frames, each band a
+    // straight row, the paper's row and the default's; the run in one band of eight.
     let (w, h) = png_size(&dir.join("walk_compare.png"));
-    assert!(w > 2 * h, "walk_compare.png is a wide strip: {w}x{h}");
+    assert!(
+        w == 1600 && h > w,
+        "walk_compare.png is two bands of three rows: {w}x{h}"
+    );
+    let (w, h) = png_size(&dir.join("run_compare.png"));
+    assert!(
+        w == 1600 && h > w / 2 && h < w,
+        "run_compare.png is one band of three rows: {w}x{h}"
+    );
     let walker =
         Rig::from_json(&std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap())
             .unwrap();
@@ -94,6 +104,45 @@ fn compare_writes_a_sheet_of_the_cells_asked_and_a_gif() {
         "four cells of 100x130 in two rows fit: {w}x{h}"
     );
     assert_eq!(gif_frames(&gif), 16, "the run has 16 frames");
+}
+
+#[test]
+fn compare_adds_the_papers_row_wraps_into_bands_and_ghosts_the_straight_limbs() {
+    let dir = scratch("compare_rows");
+    let sheet = |name: &str, extra: &[&str]| {
+        let png = dir.join(name);
+        let path = png.display().to_string();
+        let mut args = vec![
+            "compare",
+            "builtin:walker",
+            "-o",
+            &path,
+            "--count",
+            "4",
+            "--size",
+            "100x130",
+        ];
+        args.extend_from_slice(extra);
+        let out = toonbend(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        image::open(&png).unwrap().to_rgb8()
+    };
+    let plain = sheet("plain.png", &["--paper-row", "--per-row", "2"]);
+    let ghosted = sheet("ghost.png", &["--paper-row", "--per-row", "2", "--ghost"]);
+    let one_band = sheet("band.png", &["--paper-row"]);
+    // Two bands of three rows are taller and narrower than one band of three.
+    assert!(plain.height() > one_band.height() && plain.width() < one_band.width());
+    assert_eq!(plain.dimensions(), ghosted.dimensions());
+    // The ghost changes the bent rows and leaves the straight row and the labels alone: the
+    // top of the sheet, down to the first bent row, is the same.
+    let rows_differing = |from: u32, to: u32| {
+        (from..to)
+            .filter(|&y| (0..plain.width()).any(|x| plain.get_pixel(x, y) != ghosted.get_pixel(x, y)))
+            .count()
+    };
+    let straight_bottom = plain.height() / 7;
+    assert_eq!(rows_differing(0, straight_bottom), 0);
+    assert!(rows_differing(straight_bottom, plain.height()) > 50);
 }
 
 #[test]
