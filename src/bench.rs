@@ -12,6 +12,7 @@ use crate::encode::{EncodeError, PngFrameWorker};
 use crate::realtime::{RealtimeBender, RealtimeOptions};
 use crate::render::{ClipRenderer, RenderError};
 use crate::rig2d::{ClipId, Rig};
+use crate::smoothing::Smoothing;
 use crate::solve::{self, BoneFrame, ClipBends, FrameSolver, SolveOptions};
 
 /// The stages of one frame, in the order they run.
@@ -168,30 +169,44 @@ pub fn time_bend_solve(rig: &Rig, clip: ClipId, options: &SolveOptions, budget: 
 pub struct RealtimeTiming {
     /// Bendable bones bent on every tick.
     pub bones_per_tick: usize,
-    /// Nanoseconds per tick (`update` with a pose sampled beforehand).
+    /// Nanoseconds per tick (`update` with a pose sampled beforehand), with the default
+    /// (steady) smoothing.
     pub ns_per_tick: f64,
     /// Ticks per second, one thread.
     pub ticks_per_second: f64,
+    /// Nanoseconds per tick with the paper's rule (one tick late), for comparison: the steady
+    /// smoothing also filters the motion and solves each hinge's pair on every tick.
+    pub paper_ns_per_tick: f64,
 }
 
-/// Times [`RealtimeBender::update`] at 60 ticks a second over `clip`, for at least `budget`.
+/// Times [`RealtimeBender::update`] at 60 ticks a second over `clip`, for at least `budget`,
+/// with the default smoothing and with the paper's rule.
 #[must_use]
 pub fn time_realtime(rig: &Rig, clip: ClipId, budget: Duration) -> RealtimeTiming {
     let ticks = 240;
     let poses: Vec<Pose> = (0..ticks)
         .map(|i| anim::sample(rig, Some(clip), i as f32 * rig.fps() / 60.0))
         .collect();
-    let mut bender = RealtimeBender::new(rig, RealtimeOptions::default());
-    let pass = repeat_median(budget, || {
-        for p in &poses {
-            std::hint::black_box(bender.update(p, 1.0 / 60.0));
-        }
-    });
-    let ns = pass.as_nanos() as f64 / ticks as f64;
+    let time = |smoothing: Smoothing| {
+        let options = RealtimeOptions {
+            smoothing,
+            ..RealtimeOptions::default()
+        };
+        let mut bender = RealtimeBender::new(rig, options);
+        let pass = repeat_median(budget, || {
+            for p in &poses {
+                std::hint::black_box(bender.update(p, 1.0 / 60.0));
+            }
+        });
+        (pass.as_nanos() as f64 / ticks as f64, bender.bones().len())
+    };
+    let (ns, bones) = time(RealtimeOptions::default().smoothing);
+    let (paper, _) = time(Smoothing::Paper);
     RealtimeTiming {
-        bones_per_tick: bender.bones().len(),
+        bones_per_tick: bones,
         ns_per_tick: ns,
         ticks_per_second: 1e9 / ns.max(1e-9),
+        paper_ns_per_tick: paper,
     }
 }
 

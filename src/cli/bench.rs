@@ -167,6 +167,7 @@ pub fn bench(a: &BenchArgs) -> anyhow::Result<()> {
             "bends_per_tick": realtime.bones_per_tick,
             "ns_per_tick": realtime.ns_per_tick,
             "ticks_per_second": realtime.ticks_per_second,
+            "paper_ns_per_tick": realtime.paper_ns_per_tick,
         },
         "compare_gif": gif.map(|gif| json!({
             "frames": GIF_FRAMES,
@@ -351,10 +352,12 @@ fn print_text(out: &mut impl Write, r: &serde_json::Value) -> std::io::Result<()
     let rt = &r["realtime"];
     writeln!(
         out,
-        "  real-time bender  {:8} bends per tick, {:.0} ns per tick ({:.2} M ticks/s on one thread)",
+        "  real-time bender  {:8} bends per tick, {:.0} ns per tick ({:.2} M ticks/s on one thread; \
+         the paper's rule {:.0} ns)",
         rt["bends_per_tick"],
         f(&rt["ns_per_tick"]),
-        f(&rt["ticks_per_second"]) / 1e6
+        f(&rt["ticks_per_second"]) / 1e6,
+        f(&rt["paper_ns_per_tick"])
     )?;
     let g = &r["compare_gif"];
     if !g.is_null() {
