@@ -77,31 +77,38 @@
 //! - [`words`]: the words that name the enums ([`Smoothing`], [`MotionSpace`], [`Curve`], ...)
 //!   in the file, on the command line and in the API, read by `FromStr` and written by
 //!   `Display`.
-//! - [`rig2d`] (the validated model), [`format`](mod@format) (its serde file form) and [`load`] (checks,
-//!   limits, errors), [`anim`] (sampling and forward kinematics), [`solve`] (a clip's bends;
-//!   [`BendTuning`], the settings it shares with the real-time bender).
+//! - [`rig2d`] (the validated model, with its coordinate [`ranges`](rig2d::ranges) and stroke
+//!   [`path`](rig2d::path)s), [`format`](mod@format) (its serde file form) and [`load`] (the
+//!   checks, SVG path data read the same in every build, limits, the rig errors), [`anim`]
+//!   (sampling and forward kinematics), [`solve`] (a clip's bends; [`BendTuning`], the
+//!   settings it shares with the real-time bender).
+//! - [`import`]: what every importer shares, on the model: a skeleton, limbs by name or by
+//!   hand, cartoon tube art sized by the figure, the `toonbend/1` file written from them.
+//! - [`bvh`]: motion capture read, its 3D kinematics, projected onto a plane, its floor
+//!   levelled, and written as a rig through [`import`].
 //! - [`realtime`]: the bends tick by tick, for engines.
-//! - [`bvh`]: motion capture read, projected onto a plane and written as a rig.
 //! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends),
 //!   drawn through [`SolveOptions::sbend`] and [`SolveOptions::bend_torso`] (see
 //!   [`solve::Shaping`]); with `render`, the line of action and speed lines as overlays.
-//! - With the `render` feature: `geom` (stroke geometry), `render` (tiny-skia), `encode`
-//!   (the one PNG encoder, and the frame sinks: a PNG directory, APNG, GIF with one palette
-//!   per animation) and `export` (frames as SVG documents that overlay the PNG frames, or as
-//!   JSON geometry). `bench` holds what `toonbend bench` and the Criterion benches time.
+//! - With the `render` feature: `geom` (stroke geometry: the model's paths as kurbo Bezier
+//!   paths, flattened and bent), `render` (one frame's composition for every painter, and the
+//!   tiny-skia painter), `encode` (the one PNG encoder, and the frame sinks: a PNG directory,
+//!   APNG, GIF with one palette per animation) and `export` (frames as SVG documents that
+//!   overlay the PNG frames, or as JSON geometry). `bench` holds what `toonbend bench` and the
+//!   Criterion benches time.
 //! - With the `figures` feature: `figure` (labels in a shipped font, the Figure 3, 8 and 9
 //!   layouts, side-by-side frames), drawn into pixmaps for `encode`.
 //!
 //! ## Features
 //! - `render` (default): stroke geometry, rasterizing, PNG, APNG and GIF encoding
-//!   (tiny-skia, kurbo, svgtypes, png, gif).
+//!   (tiny-skia, kurbo, png, gif).
 //! - `figures` (default): the paper's figures, their labels and the Figure 8 plot (plotters,
 //!   ab_glyph, a font crate); implies `render`.
 //! - `cli` (default): the `toonbend` binary; implies `figures`.
 //! - `schema` (default): `schemars` derives, for the published JSON Schema.
 //!
 //! With `default-features = false` the crate is the rig model, the format, the bend math, the
-//! real-time bender and the BVH import, on `glam`, `serde`, `serde_json`,
+//! real-time bender and the importers, on `glam`, `serde`, `serde_json`,
 //! `serde_path_to_error` and `thiserror` alone (`docs/embedding.md` shows how to check it):
 //!
 //! ```toml
@@ -113,7 +120,6 @@
 //!   plane: motion across it is lost (foreshortened bones are stretched instead).
 //! - Only pairs hyperextend: a bone and its parent, never three bones as one.
 //! - The paper's smoothing looks one frame ahead: in real time it costs a tick of latency.
-//! - Without the `render` feature, stroke path data is kept as text and not parsed.
 
 #![forbid(unsafe_code)]
 
@@ -124,7 +130,6 @@ pub mod bend;
 pub mod bvh;
 #[cfg(feature = "render")]
 pub mod encode;
-pub mod error;
 #[cfg(feature = "render")]
 pub mod export;
 #[cfg(feature = "figures")]
@@ -132,6 +137,7 @@ pub mod figure;
 pub mod format;
 #[cfg(feature = "render")]
 pub mod geom;
+pub mod import;
 pub mod line_of_action;
 pub mod load;
 pub mod pops;
@@ -146,8 +152,7 @@ pub mod words;
 
 pub use anim::{BonePose, Pose, sample, sample_into};
 pub use bend::{BendKind, BendParams, BendSolution, BoneArc, BoneMotion, Curve};
-pub use error::{Issue, LimitExceeded, Problem, RigError};
-pub use load::Limits;
+pub use load::{Issue, LimitExceeded, Limits, Problem, RigError};
 pub use realtime::{RealtimeBender, RealtimeOptions};
 pub use rig2d::{BoneId, ClipId, MotionSpace, Rig};
 pub use smoothing::Smoothing;

@@ -39,7 +39,7 @@ impl<'r> ClipRenderer<'r> {
     /// Solves `clip` of `rig` with `options` and frames it for `settings`.
     ///
     /// # Errors
-    /// [`RenderError`] for settings out of range or path data that does not parse.
+    /// [`RenderError`] for settings out of range.
     pub fn new(
         rig: &'r Rig,
         clip: ClipId,
@@ -47,7 +47,7 @@ impl<'r> ClipRenderer<'r> {
         settings: &RenderSettings,
     ) -> Result<ClipRenderer<'r>, RenderError> {
         settings.check()?;
-        let prepared = PreparedRig::new(rig)?;
+        let prepared = PreparedRig::new(rig);
         let bends = ClipBends::solve(rig, clip, options);
         // The camera is surveyed on one solve whatever the options, so that rows drawn with
         // different options line up: the paper's (its smoothing, rigid end art), on which

@@ -42,6 +42,7 @@ mod hyper_blend;
 mod joints;
 mod line_of_action;
 mod no_pops;
+mod path_data;
 mod properties;
 mod realtime;
 mod regressions;
