@@ -11,8 +11,9 @@
 //! more on both sides, or changes faster than 30 degrees per 1/24 s; a looping clip counts its
 //! wrap. "Kept" is the mean |bend| over the limbs as a share of the paper's rule's.
 
-use toonbend::pops::{self, PopCounter};
-use toonbend::{ClipBends, Pose, RealtimeBender, RealtimeOptions, Rig, Smoothing, SolveOptions, sample_into};
+use toonbend::pops;
+use toonbend::realtime::{JitteredTicks, play};
+use toonbend::{ClipBends, RealtimeBender, RealtimeOptions, Rig, Smoothing, SolveOptions};
 
 /// Per limb: pops, mean |bend| and largest change in a frame, in degrees.
 struct Limb {
@@ -44,27 +45,15 @@ fn limbs(rig: &Rig, clip: &str, options: &SolveOptions) -> Vec<Limb> {
         .collect()
 }
 
-/// Pops and the mean |bend| over the limbs of a `RealtimeBender` fed the clip at 60 Hz give
-/// or take half a tick (three cycles of a loop, the clip once otherwise).
-fn realtime(rig: &Rig, clip: &str) -> (usize, f32, usize) {
+/// Pops and the mean |bend| (degrees) over the limbs of a `RealtimeBender` fed the clip at
+/// 60 Hz give or take half a tick (three cycles of a loop, the clip once otherwise).
+fn realtime(rig: &Rig, clip: &str) -> (usize, f32) {
     let id = rig.clip_id(clip).expect("the clip");
     let mut bender = RealtimeBender::new(rig, RealtimeOptions::default());
-    let mut counters = vec![PopCounter::default(); bender.bones().len()];
-    let (mut pose, mut time, mut seed, mut sum, mut ticks) = (Pose::default(), 0.0f32, 7u32, 0.0, 0);
     let cycles = if rig.clip(id).looping() { 3.0 } else { 1.0 };
-    while time < cycles * rig.clip(id).frames() as f32 / rig.fps() {
-        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-        let dt = (0.5 + (seed >> 8) as f32 / (1u32 << 24) as f32) / 60.0;
-        time += dt;
-        sample_into(rig, Some(id), time * rig.fps(), &mut pose);
-        for (c, cell) in counters.iter_mut().zip(bender.update(&pose, dt)) {
-            c.push(cell.bend, dt);
-            sum += cell.bend.abs();
-        }
-        ticks += 1;
-    }
-    let pops = counters.iter().map(|c| c.pops).sum();
-    (pops, (sum / (ticks * counters.len()) as f32).to_degrees(), ticks)
+    let seconds = cycles * rig.clip(id).frames() as f32 / rig.fps();
+    let played = play(&mut bender, rig, id, seconds, JitteredTicks::new(60.0, 7));
+    (played.pops(), played.mean_abs.to_degrees())
 }
 
 fn mean(limbs: &[Limb]) -> f32 {
@@ -92,7 +81,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steady = SolveOptions::default();
     let causal = |s: &SolveOptions| SolveOptions { causal: true, ..*s };
 
-    println!("| clip | limb | pops, paper | pops, default | mean \\|bend\\|, paper | mean \\|bend\\|, default | largest change, paper | largest change, default |");
+    println!(
+        "| clip | limb | pops, paper | pops, default | mean \\|bend\\|, paper | mean \\|bend\\|, default | largest change, paper | largest change, default |"
+    );
     println!("|---|---|---:|---:|---:|---:|---:|---:|");
     for (name, rig, clip) in &clips {
         for (p, s) in limbs(rig, clip, &paper).iter().zip(limbs(rig, clip, &steady)) {
@@ -103,16 +94,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     println!();
-    println!("| clip | pops per cycle, paper | default | default `--causal` | default, real time (60 Hz, jittered) | kept: default | `--causal` | real time | largest change, default |");
+    println!(
+        "| clip | pops, paper | pops, default | `--causal` | real time | kept: default | `--causal` | real time | largest change, default |"
+    );
     println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for (name, rig, clip) in &clips {
-        let (p, s, c) = (limbs(rig, clip, &paper), limbs(rig, clip, &steady), limbs(rig, clip, &causal(&steady)));
-        let (rt_pops, rt_mean, _) = realtime(rig, clip);
+        let (p, s, c) = (
+            limbs(rig, clip, &paper),
+            limbs(rig, clip, &steady),
+            limbs(rig, clip, &causal(&steady)),
+        );
+        let (rt_pops, rt_mean) = realtime(rig, clip);
         let count = |l: &[Limb]| l.iter().map(|x| x.pops).sum::<usize>();
         let jump = s.iter().map(|l| l.jump).fold(0.0, f32::max);
         let kept = |m: f32| 100.0 * m / mean(&p);
         // The real-time run covers three cycles of a loop: its pops are given per cycle.
-        let cycles = if rig.clip(rig.clip_id(clip).unwrap()).looping() { 3 } else { 1 };
+        let cycles = if rig.clip(rig.clip_id(clip).unwrap()).looping() {
+            3
+        } else {
+            1
+        };
         println!(
             "| {name} | {} | {} | {} | {} | {:.0}% | {:.0}% | {:.0}% | {:.1}° |",
             count(&p),

@@ -1,9 +1,10 @@
 #!/bin/sh
 # The smoothing table of README.md ("Beyond the paper"): for each smoothing (none, paper,
-# gaussian, spring) on the walker's walk and run and on the CMU walk 07_01, the sign flips
-# per limb per cycle (all, and visible: both sides at least 2 degrees) and the largest
-# frame-to-frame jump of any limb's bend; and, so that a filter cannot win by flattening
-# every bend, the mean |bend| over the limbs, kept as a percentage of the raw bends'.
+# gaussian, spring, steady) on the walker's walk and run and on the CMU walk 07_01, the sign
+# flips per limb per cycle (between bends of half a degree or more; and visible: both sides at
+# least 2 degrees), the pops per cycle over the limbs, and the largest frame-to-frame jump of
+# any limb's bend; and, so that a filter cannot win by flattening every bend, the mean |bend|
+# over the limbs, kept as a percentage of the raw bends'.
 #
 #   scripts/smoothing_table.sh [TOONBEND_BINARY]
 #
@@ -29,15 +30,15 @@ frames=$("$bin" validate "$tmp/cmu.json" | sed -n 's/.* \([0-9][0-9]*\) frames$/
 fps=$(sed -n 's/^ *"fps": *\([0-9.]*\).*/\1/p' "$tmp/cmu.json" | head -n 1)
 cmu_cycles=$(awk -v n="$frames" -v f="$fps" -v c="$cycle_s" 'BEGIN { printf "%.3f", (n - 1) / f / c }')
 
-echo "| clip | smoothing | sign flips per limb per cycle | visible flips per limb per cycle | largest jump (deg) | mean bend kept |"
-echo "|---|---|---:|---:|---:|---:|"
+echo "| clip | smoothing | sign flips per limb per cycle | visible flips per limb per cycle | pops per cycle | largest jump (deg) | mean bend kept |"
+echo "|---|---|---:|---:|---:|---:|---:|"
 for clip in walk run cmu; do
     case $clip in
         cmu) rig=$tmp/cmu.json; clip_flag=""; cycles=$cmu_cycles; name="CMU 07_01 ($cmu_cycles cycles)" ;;
         *) rig=builtin:walker; clip_flag="--clip $clip"; cycles=1; name="walker $clip (1 cycle)" ;;
     esac
     raw=""
-    for smoothing in none paper gaussian spring; do
+    for smoothing in none paper gaussian spring steady; do
         # shellcheck disable=SC2086
         row=$("$bin" inspect "$rig" $clip_flag --summary --format csv --smoothing "$smoothing" |
             awk -F, -v c="$cycles" -v name="$name" -v s="$smoothing" -v raw="$raw" '
@@ -46,6 +47,7 @@ for clip in walk run cmu; do
                     n++
                     flips += $(col["sign_flips"])
                     visible += $(col["visible_flips"])
+                    pops += $(col["pops"])
                     j = $(col["max_jump_deg"]) + 0
                     if (j > jump) jump = j
                     mean += $(col["mean_abs_bend_deg"])
@@ -53,7 +55,7 @@ for clip in walk run cmu; do
                 END {
                     mean /= n
                     if (raw == "") raw = mean
-                    printf "%s | %s | %s | %.2f | %.2f | %.1f | %.0f%% |\n", mean, name, s, flips / n / c, visible / n / c, jump, 100 * mean / raw
+                    printf "%s | %s | %s | %.2f | %.2f | %.1f | %.1f | %.0f%% |\n", mean, name, s, flips / n / c, visible / n / c, pops / c, jump, 100 * mean / raw
                 }')
         # The first field is the mean |bend|: kept from `none` to scale the others by.
         mean=${row%% |*}

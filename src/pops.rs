@@ -116,7 +116,7 @@ mod tests {
     fn noise_around_zero_does_not_flip() {
         let mirrored = [1e-7, -1e-7, 3.0 * DEG, -0.2 * DEG, 2.0 * DEG];
         assert_eq!(count_sign_flips(&mirrored, false), 0);
-        assert_eq!(count_sign_flips(&[1.0 * DEG, -1.0 * DEG, 1.0 * DEG], true), 2);
+        assert_eq!(count_sign_flips(&[DEG, -DEG, DEG], true), 2);
     }
 
     #[test]

@@ -18,6 +18,10 @@
 
 use glam::Vec2;
 
+mod playback;
+
+pub use playback::{JitteredTicks, Playback, play};
+
 use crate::anim::{BonePose, Pose};
 use crate::rig2d::{BoneId, MotionSpace, Rig};
 use crate::smoothing::{CausalSmoother, NotCausal, Smoothing};

@@ -50,6 +50,18 @@ fn dark_pixels(p: &Pixmap, x0: u32, y0: u32, x1: u32, y1: u32) -> usize {
     n
 }
 
+/// Dark pixels in the label column beside `row`'s cells.
+fn label_ink(sheet: &Pixmap, layout: &SheetLayout, style: &SheetStyle, row: u32) -> usize {
+    let (_, top) = layout.cell_origin(row, 0);
+    dark_pixels(
+        sheet,
+        style.margin,
+        top,
+        layout.label_right + 2,
+        top + layout.cell_h,
+    )
+}
+
 fn save(name: &str, p: &Pixmap) {
     // Set TOONBEND_FIGURE_DIR to keep the pictures for a look.
     if let Some(dir) = std::env::var_os("TOONBEND_FIGURE_DIR") {
@@ -127,13 +139,7 @@ fn labels_and_frame_numbers_draw_ink_in_their_places() {
     for row in 0..2 {
         let (_, top) = layout.cell_origin(row, 0);
         // The row label, in the label column beside the cell.
-        let n = dark_pixels(
-            &sheet,
-            style.margin,
-            top,
-            layout.label_right + 2,
-            top + layout.cell_h,
-        );
+        let n = label_ink(&sheet, &layout, &style, row);
         assert!(n > 100, "row {row} label: {n} dark pixels");
         // Each frame number, in the band under its cell.
         for col in 0..10 {
@@ -253,9 +259,11 @@ fn the_sweep_places_and_labels_each_value() {
 
 #[test]
 fn rows_wrap_into_bands_of_the_rows_one_under_another() {
-    let mut style = SheetStyle::default();
-    style.rows = vec!["straight".into(), "paper".into(), "steady".into()];
-    style.per_band = 4;
+    let style = SheetStyle {
+        rows: vec!["straight".into(), "paper".into(), "steady".into()],
+        per_band: 4,
+        ..SheetStyle::default()
+    };
     let frames = [0, 3, 6, 9, 12, 15, 18];
     let layout = SheetLayout::new(frames.len(), &style).unwrap();
     assert_eq!((layout.columns, layout.rows, layout.bands), (4, 3, 2));
@@ -281,14 +289,7 @@ fn rows_wrap_into_bands_of_the_rows_one_under_another() {
     assert_eq!(rgb(&sheet, x4 + 2, y4 + 2), as_rgb(style.background));
     // Each row of each band is labelled.
     for row in 0..6 {
-        let (_, top) = layout.cell_origin(row, 0);
-        let n = dark_pixels(
-            &sheet,
-            style.margin,
-            top,
-            layout.label_right + 2,
-            top + layout.cell_h,
-        );
+        let n = label_ink(&sheet, &layout, &style, row);
         assert!(n > 100, "row {row} label: {n} dark pixels");
     }
 }

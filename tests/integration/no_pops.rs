@@ -7,8 +7,9 @@
 //! on both sides, or changes faster than 30 degrees per 1/24 s.
 
 use toonbend::bvh::{Bvh, ImportOptions, import};
-use toonbend::pops::{self, PopCounter};
-use toonbend::{ClipBends, Pose, RealtimeBender, RealtimeOptions, Rig, Smoothing, SolveOptions, sample_into};
+use toonbend::pops;
+use toonbend::realtime::{JitteredTicks, play};
+use toonbend::{ClipBends, RealtimeBender, RealtimeOptions, Rig, Smoothing, SolveOptions};
 
 use crate::support::root;
 
@@ -116,30 +117,27 @@ fn the_real_time_bender_does_not_pop_at_a_jittered_60_hz() {
         let id = rig.clip_id(&clip).unwrap();
         let (_, paper_mean, _) = measure(&rig, &clip, &smoothing(Smoothing::Paper, false));
         let mut bender = RealtimeBender::new(&rig, RealtimeOptions::default());
-        let mut counters = vec![PopCounter::default(); bender.bones().len()];
-        let (mut pose, mut time, mut seed, mut sum, mut ticks) = (Pose::default(), 0.0f32, 7u32, 0.0, 0);
-        // Three cycles of a loop, or the clip once.
+        // Three cycles of a loop, or the clip once, at 60 Hz give or take half a tick.
         let cycles = if rig.clip(id).looping() { 3.0 } else { 1.0 };
-        while time < cycles * rig.clip(id).frames() as f32 / rig.fps() {
-            // 60 Hz give or take half a tick, from a small deterministic generator.
-            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            let dt = (0.5 + (seed >> 8) as f32 / (1u32 << 24) as f32) / 60.0;
-            time += dt;
-            sample_into(&rig, Some(id), time * rig.fps(), &mut pose);
-            for (c, cell) in counters.iter_mut().zip(bender.update(&pose, dt)) {
-                c.push(cell.bend, dt);
-                sum += cell.bend.abs();
-            }
-            ticks += 1;
-        }
-        let popped: usize = counters.iter().map(|c| c.pops).sum();
-        let mean = sum / (ticks * counters.len()) as f32;
+        let seconds = cycles * rig.clip(id).frames() as f32 / rig.fps();
+        let played = play(&mut bender, &rig, id, seconds, JitteredTicks::new(60.0, 7));
         eprintln!(
-            "{name}: {popped} pops in {ticks} ticks, {:.0}% kept",
-            100.0 * mean / paper_mean
+            "{name}: {} pops in {} ticks, {:.0}% kept",
+            played.pops(),
+            played.ticks,
+            100.0 * played.mean_abs / paper_mean
         );
-        assert_eq!(popped, 0, "{name}: pops in real time");
-        assert!(mean >= 0.85 * paper_mean, "{name}: {mean} kept of {paper_mean}");
+        assert!(
+            played.ticks as f32 > 50.0 * seconds,
+            "{name}: {} ticks",
+            played.ticks
+        );
+        assert_eq!(played.pops(), 0, "{name}: pops in real time");
+        assert!(
+            played.mean_abs >= 0.85 * paper_mean,
+            "{name}: {} kept of {paper_mean}",
+            played.mean_abs
+        );
     }
 }
 
