@@ -5,7 +5,7 @@ use crate::anim::{Pose, sample_into};
 use crate::pops::PopCounter;
 use crate::rig2d::{ClipId, Rig};
 
-use super::RealtimeBender;
+use super::bender::RealtimeBender;
 
 /// The seconds between the ticks of a game loop at `hz`, each given or taken up to half a
 /// tick, from a small deterministic generator: the same uneven clock on every run.
