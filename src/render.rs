@@ -1,4 +1,4 @@
-//! Rasterizing with tiny-skia: a thin layer that paints a [`DeformedFrame`] through a
+//! Rasterizing with tiny-skia: a thin layer that paints a [`DeformedFrame`](crate::geom::DeformedFrame) through a
 //! world-to-pixel transform into a caller-owned pixmap, anti-aliased; and [`ClipRenderer`],
 //! which frames a whole clip (fit, or following the root), draws the stage (ground line,
 //! moving ticks, contact shadows) and the character, frame by frame.

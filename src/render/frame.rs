@@ -57,7 +57,7 @@ impl FrameWorker {
 impl ClipRenderer<'_> {
     /// Whether the clip loops: then frames past its end are drawn too, as its later cycles
     /// (frame `frames()` is the second cycle's first), up to
-    /// [`MAX_LOOPED_FRAME`](super::clip::MAX_LOOPED_FRAME). A later cycle has the first
+    /// [`MAX_LOOPED_FRAME`](super::settings::MAX_LOOPED_FRAME). A later cycle has the first
     /// cycle's bends, and its pose travels on as [`anim::sample`] carries it.
     #[must_use]
     pub fn loops(&self) -> bool {

@@ -29,13 +29,13 @@ impl FrameScratch {
         &self.pose
     }
 
-    /// Its deformers, indexed by bone (after [`ClipRenderer::bend_into`]).
+    /// Its deformers, indexed by bone (after [`ClipRenderer::bend_into`](super::ClipRenderer::bend_into)).
     #[must_use]
     pub fn deformers(&self) -> &[BoneDeform] {
         &self.deformers
     }
 
-    /// Its bent art (after [`ClipRenderer::deform_into`]).
+    /// Its bent art (after [`ClipRenderer::deform_into`](super::ClipRenderer::deform_into)).
     #[must_use]
     pub fn art(&self) -> &DeformedFrame {
         &self.art
