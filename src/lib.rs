@@ -11,6 +11,11 @@
 //! bone's art is then carried on that arc, so limbs bow like rubber hoses while every joint
 //! stays where the skeleton puts it.
 //!
+//! The default smoothing is the crate's own, [`Smoothing::STEADY`]: it filters each end
+//! joint's motion before the paper's frame rule, fades each knee and elbow into its
+//! hyperextended pair over a band of angles and a few frames, and guards every bend, so that no
+//! bend pops ([`pops`]). [`Smoothing::Paper`] keeps the paper's exact rule.
+//!
 //! ```
 //! use toonbend::{Rig, ClipBends, SolveOptions};
 //!
@@ -50,7 +55,8 @@
 //!
 //! A game cannot see the next frame. [`RealtimeBender`] is kept per character and fed the pose
 //! of each tick with its own `dt`; it measures motion from the previous tick, smooths causally
-//! (a spring, or the paper's rule one tick late), and allocates nothing after the first tick.
+//! (the steady smoothing by default; a spring, or the paper's rule one tick late), and
+//! allocates nothing after the first tick.
 //!
 //! ```
 //! # let rig = toonbend::Rig::from_json(r#"{"format": "toonbend/1", "fps": 24,
@@ -72,8 +78,9 @@
 //!
 //! ## Layers
 //! - [`bend`]: the math of one bone on one frame, the arc. Depends on `glam` alone.
-//! - [`smoothing`]: the paper's rule, the Gaussian and the spring over a bone's frames, each
-//!   in its whole-clip form and, where it can do without the future, its causal step.
+//! - [`smoothing`]: the paper's rule, the Gaussian, the spring and the steady smoothing over a
+//!   bone's frames, each in its whole-clip form and, where it can do without the future, its
+//!   causal step; [`pops`]: what a pop is, and counting them.
 //! - [`words`]: the words that name the enums ([`Smoothing`], [`MotionSpace`], [`Curve`], ...)
 //!   in the file, on the command line and in the API, read by `FromStr` and written by
 //!   `Display`.

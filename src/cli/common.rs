@@ -113,7 +113,8 @@ pub struct BendFlags {
     #[arg(long, value_name = "CURVE")]
     pub curve: Option<CurveFlag>,
     /// Blend a hinge into its hyperextended pair over DEG degrees before its limit, instead of
-    /// the paper's hard switch at the limit.
+    /// the paper's hard switch at the limit (with `--smoothing paper`, `none`, `gaussian` or
+    /// `spring`: the default `steady` fades every hinge by its own rule).
     #[arg(long, value_name = "DEG")]
     pub hyper_blend: Option<f32>,
     /// Draw each limb (thigh and shin, upper arm and forearm) as one S- or C-shaped curve

@@ -20,7 +20,8 @@ pub struct BendTuning {
     /// Replaces the rig's motion space.
     pub motion_space: Option<MotionSpace>,
     /// Blends a hinge into its hyperextended pair over this many radians before the limit,
-    /// instead of the paper's hard switch at the limit. `None`: the paper's switch.
+    /// instead of the paper's hard switch at the limit. `None`: the paper's switch. The steady
+    /// smoothing fades every hinge into its pair by its own rule and does not read this.
     pub hyper_blend: Option<f32>,
 }
 
