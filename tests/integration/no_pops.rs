@@ -212,3 +212,104 @@ fn the_papers_smoothing_prints_the_papers_bends_exactly() {
         }
     }
 }
+
+/// The walker reflected left to right: world x negated, every relative turn and offset across
+/// a parent negated, and each bone's front with them.
+fn mirrored(text: &str) -> String {
+    let mut rig: serde_json::Value = serde_json::from_str(text).unwrap();
+    let negate = |v: &mut serde_json::Value| {
+        if let Some(x) = v.as_f64() {
+            *v = (-x).into();
+        }
+    };
+    for bone in rig["bones"].as_array_mut().unwrap() {
+        let root = bone.get("parent").is_none();
+        if root {
+            // A root's rotation is absolute: 90 (up) stays 90, as 180 minus itself.
+            let r = bone
+                .get("rotation")
+                .and_then(serde_json::Value::as_f64)
+                .unwrap_or(0.0);
+            bone["rotation"] = (180.0 - r).into();
+            if let Some(x) = bone.get_mut("x") {
+                negate(x);
+            }
+        } else {
+            // Only the fields the bone has: indexing a missing one would add a null.
+            for key in ["rotation", "y"] {
+                if let Some(v) = bone.get_mut(key) {
+                    negate(v);
+                }
+            }
+        }
+        // The front is a whole number, +1 or -1.
+        if let Some(front) = bone.get_mut("bend").and_then(|b| b.get_mut("front")) {
+            *front = (-front.as_i64().unwrap()).into();
+        }
+    }
+    let roots: Vec<String> = rig["bones"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|b| b.get("parent").is_none())
+        .map(|b| b["name"].as_str().unwrap().to_string())
+        .collect();
+    for clip in rig["clips"].as_object_mut().unwrap().values_mut() {
+        for (bone, t) in clip["timelines"].as_object_mut().unwrap() {
+            for key in t
+                .get_mut("rotate")
+                .and_then(|r| r.as_array_mut())
+                .into_iter()
+                .flatten()
+            {
+                negate(&mut key["value"]);
+            }
+            // A root moves in world x; a child's offset across its parent flips.
+            let axis = if roots.contains(bone) { 0 } else { 1 };
+            for key in t
+                .get_mut("translate")
+                .and_then(|r| r.as_array_mut())
+                .into_iter()
+                .flatten()
+            {
+                negate(&mut key["value"][axis]);
+            }
+        }
+    }
+    rig.to_string()
+}
+
+#[test]
+fn a_mirrored_rig_bends_and_flips_as_the_original() {
+    let text = std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap();
+    let (rig, mirror) = (
+        Rig::from_json(&text).unwrap(),
+        Rig::from_json(&mirrored(&text)).unwrap(),
+    );
+    for s in [Smoothing::Paper, Smoothing::STEADY] {
+        for clip in ["walk", "run", "throw"] {
+            let (a, b) = (
+                ClipBends::solve(&rig, rig.clip_id(clip).unwrap(), &smoothing(s, false)),
+                ClipBends::solve(&mirror, mirror.clip_id(clip).unwrap(), &smoothing(s, false)),
+            );
+            for &bone in a.bones() {
+                let (x, y) = (a.series(bone), b.series(bone));
+                let off = x.iter().zip(&y).map(|(p, q)| (p - q).abs()).fold(0.0, f32::max);
+                // Rounding, grown where a straight joint's angle is read by an arccosine: a
+                // quarter of a degree at most.
+                assert!(
+                    off < 5e-3,
+                    "{s} {clip} {}: bends differ by {off}",
+                    rig.bone(bone).name()
+                );
+                let looping = rig.clip(rig.clip_id(clip).unwrap()).looping();
+                assert_eq!(
+                    pops::count_sign_flips(&x, looping),
+                    pops::count_sign_flips(&y, looping),
+                    "{s} {clip} {}: flips",
+                    rig.bone(bone).name()
+                );
+            }
+        }
+    }
+}
