@@ -101,7 +101,7 @@
 //!   paths, flattened and bent), `render` (one frame's composition for every painter, and the
 //!   tiny-skia painter), `encode` (the one PNG encoder, and the frame sinks: a PNG directory,
 //!   APNG, GIF with one palette per animation) and `export` (frames as SVG documents that
-//!   overlay the PNG frames, or as JSON geometry). `bench` holds what `toonbend bench` and the
+//!   overlay the PNG frames, as JSON geometry, or as one Lottie animation). `bench` holds what `toonbend bench` and the
 //!   Criterion benches time.
 //! - With the `figures` feature: `figure` (labels in a shipped font, the Figure 3, 8 and 9
 //!   layouts, side-by-side frames), drawn into pixmaps for `encode`.

@@ -22,10 +22,7 @@ pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
     } else {
         input::read_file(path, "a toonbend/1 JSON file")?
     };
-    Rig::from_slice(&bytes, &input::limits()).map_err(|e| {
-        let lines: Vec<String> = e.to_string().lines().map(|l| format!("{shown}: {l}")).collect();
-        bad_input(lines.join("\n"))
-    })
+    Rig::from_slice(&bytes, &input::limits()).map_err(|e| bad_input(e.in_file(&shown)))
 }
 
 /// The clip named, or the rig's first.
