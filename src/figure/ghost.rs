@@ -36,12 +36,7 @@ impl<'r> Ghost<'r> {
         // No background, ground or shadows: the character alone. The camera depends on the
         // size, framing and margin only, so it is the cell's own.
         let settings = RenderSettings {
-            background: Rgba {
-                r: 0,
-                g: 0,
-                b: 0,
-                a: 0,
-            },
+            background: Rgba::parse("#00000000").expect("a colour"),
             ground: None,
             shadows: false,
             ..RenderSettings::cell(w, h)
