@@ -81,13 +81,16 @@ pub enum YAxisFile {
 pub enum SmoothingFile {
     /// No smoothing.
     None,
-    /// The paper's rule (section 5.6), the default.
-    #[default]
+    /// The paper's rule (section 5.6).
     Paper,
     /// A windowed Gaussian over the frames.
     Gaussian,
     /// A critically damped spring following the raw bend.
     Spring,
+    /// Bends that do not pop: the motion filtered, hinges faded into their pairs, every bend
+    /// guarded (the default).
+    #[default]
+    Steady,
 }
 
 /// Where motion is measured.
@@ -113,7 +116,7 @@ pub struct GlobalBendFile {
     pub v_max: f32,
     /// The child-joint threshold in degrees. Default 30.
     pub alpha_deg: f32,
-    /// How bends are smoothed over frames. Default `paper`.
+    /// How bends are smoothed over frames. Default `steady`.
     pub smoothing: SmoothingFile,
     /// Where motion is measured. Default `world`.
     pub motion_space: MotionSpaceFile,
@@ -127,7 +130,7 @@ impl Default for GlobalBendFile {
             b_max_deg: 40.0,
             v_max: 300.0,
             alpha_deg: 30.0,
-            smoothing: SmoothingFile::Paper,
+            smoothing: SmoothingFile::Steady,
             motion_space: MotionSpaceFile::World,
             hinge_tolerance_deg: 1.0,
         }

@@ -1,5 +1,5 @@
-//! Smoothing of one bone's bends over time: the paper's rule, a Gaussian window and a spring,
-//! each in its whole-clip form ([`Smoothing::smooth_clip`], what [`ClipBends::solve`] runs) and,
+//! Smoothing of one bone's bends over time: the paper's rule, a Gaussian window, a spring and
+//! the steady smoothing (its pieces in [`steady`]), each in its whole-clip form ([`Smoothing::smooth_clip`], what [`ClipBends::solve`] runs) and,
 //! where it can do without the future, its causal step ([`Smoothing::causal`], what the
 //! [`RealtimeBender`] runs).
 //!
@@ -17,10 +17,19 @@
 //! word of `NAMES` back. For the rig file to name it too, the file form (`SmoothingFile` in
 //! `format.rs`) and the loader's match (`load/skeleton.rs`) take its word.
 //!
-//! Depends on [`crate::words`] alone (itself on [`crate::bend`]): nothing above the math.
+//! The steady smoothing is more than a filter on each bone's series: it also filters the end
+//! joints' motion before the frame rule and fades each hinge into its pair, which the clip's
+//! solve and the real-time bender run before its guard; its arms here are the guard alone.
+//!
+//! Depends on [`crate::words`] and [`crate::pops`] (themselves on [`crate::bend`] at most):
+//! nothing above the math.
 //!
 //! [`ClipBends::solve`]: crate::ClipBends::solve
 //! [`RealtimeBender`]: crate::RealtimeBender
+
+pub mod steady;
+
+pub use steady::Steady;
 
 use crate::words::{Named, WordError};
 
@@ -29,7 +38,8 @@ use crate::words::{Named, WordError};
 /// The words (`FromStr`, `Display`) are those of the rig file's `smoothing` field, with an
 /// optional parameter after a colon: `none`, `paper`, `gaussian` (sigma 1.5 frames),
 /// `gaussian:SIGMA` (in frames), `spring` (a 40 ms half-life), `spring:HALF_LIFE_S` (in
-/// seconds). A parameter must be a number above 0.
+/// seconds), `steady` (a motion window of sigma 2 frames), `steady:SIGMA` (in frames). A
+/// parameter must be a number above 0.
 ///
 /// ```
 /// use toonbend::Smoothing;
@@ -38,15 +48,15 @@ use crate::words::{Named, WordError};
 /// assert_eq!("spring".parse(), Ok(Smoothing::SPRING));
 /// assert_eq!(Smoothing::Spring { half_life: 0.1 }.to_string(), "spring:0.1");
 /// assert!("gaussian:-1".parse::<Smoothing>().is_err());
+/// assert_eq!("steady".parse(), Ok(Smoothing::STEADY));
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Smoothing {
     /// The raw bends. Causal, no latency.
     None,
     /// The paper's rule (section 5.6): where a frame's bend and the next one's have opposite
     /// signs, the frame takes their sum. It looks one frame ahead, so in real time it runs one
-    /// tick late.
-    #[default]
+    /// tick late. The test vectors and the figures that recreate the paper's use it.
     Paper,
     /// A Gaussian window over the frames (wrapping on looping clips). It looks `3 sigma`
     /// frames ahead, so it needs the whole clip: the real-time bender refuses it with
@@ -60,6 +70,18 @@ pub enum Smoothing {
         /// Seconds for the follower to close half the gap to a held target.
         half_life: f32,
     },
+    /// Bends that do not pop ([`steady`]): the end joints' motion filtered before the frame
+    /// rule, each hinge faded into its pair's arc, and every bend guarded against a jump or a
+    /// snap through zero. Causal too, with no latency. The default.
+    Steady(Steady),
+}
+
+impl Default for Smoothing {
+    /// [`Smoothing::STEADY`]: the paper's own rule pops (see [`crate::pops`]), and is one
+    /// word away, `paper`.
+    fn default() -> Smoothing {
+        Smoothing::STEADY
+    }
 }
 
 impl Smoothing {
@@ -67,6 +89,8 @@ impl Smoothing {
     pub const GAUSSIAN: Smoothing = Smoothing::Gaussian { sigma: 1.5 };
     /// The default spring, the word `spring`: a 40 ms half-life.
     pub const SPRING: Smoothing = Smoothing::Spring { half_life: 0.04 };
+    /// The default steady smoothing, the word `steady`: a motion window of sigma 2 frames.
+    pub const STEADY: Smoothing = Smoothing::Steady(Steady { sigma: 2.0 });
 
     /// Smooths one bone's bends over a whole clip into `out`. `fps` is the clip's, for the
     /// spring's time step.
@@ -80,6 +104,8 @@ impl Smoothing {
             Smoothing::Paper => smooth_paper_into(bends, looping, out),
             Smoothing::Gaussian { sigma } => smooth_gaussian_into(bends, looping, sigma, out),
             Smoothing::Spring { half_life } => smooth_spring_into(bends, looping, half_life, fps, out),
+            // On a finished series, its guard: the clip's solve runs the rest first.
+            Smoothing::Steady(_) => steady::guard_clip(bends, looping, fps, out),
         }
     }
 
@@ -94,6 +120,7 @@ impl Smoothing {
             Smoothing::Paper => CausalStep::Paper { previous: 0.0 },
             Smoothing::Gaussian { .. } => return Err(NotCausal { smoothing: self }),
             Smoothing::Spring { half_life } => CausalStep::Spring(SpringFollower::new(half_life)),
+            Smoothing::Steady(_) => CausalStep::Guard { previous: 0.0 },
         };
         Ok(CausalSmoother { step })
     }
@@ -101,7 +128,7 @@ impl Smoothing {
 
 impl Named for Smoothing {
     const WHAT: &'static str = "smoothing";
-    const NAMES: &'static [&'static str] = &["none", "paper", "gaussian", "spring"];
+    const NAMES: &'static [&'static str] = &["none", "paper", "gaussian", "spring", "steady"];
 }
 
 impl std::str::FromStr for Smoothing {
@@ -130,6 +157,10 @@ impl std::str::FromStr for Smoothing {
             ("spring", Some(_)) => Ok(Smoothing::Spring {
                 half_life: number("the half-life must be a number of seconds above 0")?,
             }),
+            ("steady", None) => Ok(Smoothing::STEADY),
+            ("steady", Some(_)) => Ok(Smoothing::Steady(Steady {
+                sigma: number("sigma must be a number of frames above 0")?,
+            })),
             ("none" | "paper", Some(_)) => {
                 Err(WordError::bad_parameter::<Smoothing>(s, "takes no parameter"))
             }
@@ -148,6 +179,8 @@ impl std::fmt::Display for Smoothing {
             Smoothing::Gaussian { sigma } => write!(f, "gaussian:{sigma}"),
             s if s == Smoothing::SPRING => f.write_str("spring"),
             Smoothing::Spring { half_life } => write!(f, "spring:{half_life}"),
+            s if s == Smoothing::STEADY => f.write_str("steady"),
+            Smoothing::Steady(Steady { sigma }) => write!(f, "steady:{sigma}"),
         }
     }
 }
@@ -156,7 +189,7 @@ impl std::fmt::Display for Smoothing {
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 #[error(
     "{smoothing} smoothing looks at frames ahead, so it cannot run tick by tick; \
-     use spring, paper (one tick late) or none"
+     use steady, spring, paper (one tick late) or none"
 )]
 pub struct NotCausal {
     /// The smoothing refused.
@@ -182,6 +215,8 @@ enum CausalStep {
     Paper { previous: f32 },
     /// The follower.
     Spring(SpringFollower),
+    /// The guard's last output.
+    Guard { previous: f32 },
 }
 
 impl CausalSmoother {
@@ -189,7 +224,7 @@ impl CausalSmoother {
     #[must_use]
     pub fn latency(&self) -> u32 {
         match self.step {
-            CausalStep::None | CausalStep::Spring(_) => 0,
+            CausalStep::None | CausalStep::Spring(_) | CausalStep::Guard { .. } => 0,
             CausalStep::Paper { .. } => 1,
         }
     }
@@ -207,6 +242,10 @@ impl CausalSmoother {
                 spring.reset(raw);
                 spring.step(raw, dt)
             }
+            CausalStep::Guard { previous } => {
+                *previous = raw;
+                raw
+            }
         }
     }
 
@@ -220,6 +259,10 @@ impl CausalSmoother {
                 out
             }
             CausalStep::Spring(spring) => spring.step(raw, dt),
+            CausalStep::Guard { previous } => {
+                *previous = steady::guard_step(*previous, raw, dt);
+                *previous
+            }
         }
     }
 }
@@ -474,6 +517,8 @@ mod tests {
             Smoothing::Gaussian { sigma: 2.5 },
             Smoothing::SPRING,
             Smoothing::Spring { half_life: 0.125 },
+            Smoothing::STEADY,
+            Smoothing::Steady(Steady { sigma: 2.0 }),
         ] {
             assert_eq!(s.to_string().parse::<Smoothing>(), Ok(s), "{s}");
         }
@@ -488,7 +533,7 @@ mod tests {
         let message = |s: &str| s.parse::<Smoothing>().unwrap_err().to_string();
         assert_eq!(
             message("smooth"),
-            "unknown smoothing \"smooth\"; possible values: none, paper, gaussian, spring"
+            "unknown smoothing \"smooth\"; possible values: none, paper, gaussian, spring, steady"
         );
         assert_eq!(
             message("gaussian:0"),

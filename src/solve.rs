@@ -7,7 +7,9 @@
 //! - `clip`: [`ClipBends::solve`], the whole clip (its smoothing is [`crate::smoothing`]'s);
 //! - `deform`: how each bone's art is carried ([`BoneDeform`]);
 //! - `shape`: shapes beyond the paper's arcs ([`Shaping`]);
-//! - `stats`: how a bend behaves over a cycle ([`BendStats`]).
+//! - `stats`: how a bend behaves over a cycle ([`BendStats`]);
+//! - `steady`: the steady smoothing of a clip and of a game loop, which acts before the frame
+//!   rule and between a hinge's bones as well as on each series.
 
 mod clip;
 mod deform;
@@ -15,11 +17,15 @@ mod frame_rule;
 mod options;
 mod shape;
 mod stats;
+mod steady;
 
 pub use clip::ClipBends;
 pub use deform::{BoneDeform, deformers_into};
 pub use frame_rule::{BoneFrame, PairBlend, hinge_is_hyperextended};
 pub(crate) use frame_rule::{FrameSolver, into_motion_space};
 pub use options::{BendTuning, SolveOptions};
-pub use shape::{SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends};
+pub use shape::{
+    SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends, turn_end_art,
+};
 pub use stats::BendStats;
+pub(crate) use steady::SteadyTicker;

@@ -98,9 +98,10 @@ pub struct BendFlags {
     /// Measure motion from the previous frame, as a game must.
     #[arg(long)]
     pub causal: bool,
-    /// Smoothing over frames (default: the rig's, normally `paper`): `none`, `paper`,
-    /// `gaussian` (sigma 1.5 frames) or `gaussian:SIGMA` (in frames), `spring` (a 40 ms
-    /// half-life) or `spring:HALF_LIFE_S` (in seconds).
+    /// Smoothing over frames (default: the rig's, normally `steady`): `steady` (bends that do
+    /// not pop; `steady:SIGMA` sets its motion window in frames), `paper` (the paper's exact
+    /// rule), `none`, `gaussian` (sigma 1.5 frames) or `gaussian:SIGMA` (in frames), `spring`
+    /// (a 40 ms half-life) or `spring:HALF_LIFE_S` (in seconds).
     #[arg(long, value_parser = words::<Smoothing>())]
     pub smoothing: Option<Smoothing>,
     /// The interpolation curve: `paper` (default), `sin2`, `smoothstep`, or `table:FILE` (samples
@@ -109,7 +110,8 @@ pub struct BendFlags {
     #[arg(long, value_name = "CURVE")]
     pub curve: Option<CurveFlag>,
     /// Blend a hinge into its hyperextended pair over DEG degrees before its limit, instead of
-    /// the paper's hard switch at the limit.
+    /// the paper's hard switch at the limit (with `--smoothing paper`, `none`, `gaussian` or
+    /// `spring`: the default `steady` fades every hinge by its own rule).
     #[arg(long, value_name = "DEG")]
     pub hyper_blend: Option<f32>,
     /// Draw each limb (thigh and shin, upper arm and forearm) as one S- or C-shaped curve
@@ -121,6 +123,20 @@ pub struct BendFlags {
     /// drawing, not the limbs' bends).
     #[arg(long)]
     pub bend_torso: bool,
+    /// The rigid art at the end of a bent limb (a hand, a shoe): `follow` (the default) turns
+    /// it about the wrist or ankle by the limb's end tangent, `rigid` carries it by its bone,
+    /// as the paper does.
+    #[arg(long, value_name = "MODE", default_value = "follow")]
+    pub end_art: EndArt,
+}
+
+/// `--end-art`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum EndArt {
+    /// Turned by the bent limb's end tangent.
+    Follow,
+    /// Carried by its bone.
+    Rigid,
 }
 
 /// `--curve`: a curve by its word, or `table:FILE`, a table read from a file once the flags
@@ -217,6 +233,7 @@ impl BendFlags {
             straight: false,
             sbend: self.sbend,
             bend_torso: self.bend_torso,
+            follow_ends: self.end_art == EndArt::Follow,
         })
     }
 }

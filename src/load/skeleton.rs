@@ -99,6 +99,7 @@ pub(super) fn global_bend(file: &RigFile, issues: &mut Issues) -> GlobalBend {
             SmoothingFile::Paper => Smoothing::Paper,
             SmoothingFile::Gaussian => Smoothing::GAUSSIAN,
             SmoothingFile::Spring => Smoothing::SPRING,
+            SmoothingFile::Steady => Smoothing::STEADY,
         },
         motion_space: match g.motion_space {
             MotionSpaceFile::World => MotionSpace::World,

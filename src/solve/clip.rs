@@ -3,13 +3,15 @@
 
 use crate::anim::{self, Pose};
 use crate::bend;
-use crate::rig2d::{BendOverride, BoneId, ClipId, Rig};
+use crate::rig2d::{BendOverride, BoneId, ClipId, MotionSpace, Rig};
+use crate::smoothing::Smoothing;
 
 use super::deform::{BoneDeform, deformers_into};
 use super::frame_rule::BoneFrame;
 use super::frame_rule::{FrameSolver, into_motion_space};
 use super::options::SolveOptions;
 use super::shape::Shaping;
+use super::steady;
 
 /// The solved bends of one clip: every bendable bone on every frame `0..frames`.
 #[derive(Clone, Debug, PartialEq)]
@@ -25,7 +27,8 @@ pub struct ClipBends {
 impl ClipBends {
     /// Solves `clip` of `rig` with `options`.
     ///
-    /// It keeps three poses and one cell per frame and bendable bone: the loader bounds
+    /// It keeps three poses and one cell per frame and bendable bone (the steady smoothing
+    /// also each bendable bone's end joint and parts on each frame): the loader bounds
     /// frames x bones of every clip by [`Limits::max_bone_frames`](crate::Limits), so any
     /// loaded rig solves within it. Every bend is finite and at most [`bend::MAX_BEND`].
     #[must_use]
@@ -37,37 +40,16 @@ impl ClipBends {
         let solver = FrameSolver::new(rig, &options.tuning);
         let nb = solver.bones().len();
 
-        // Poses in the chosen motion space, three at a time (frames t-1, t, t+1): memory
-        // stays one rig's worth whatever the clip's length.
-        let sample = |t: i64, out: &mut Pose| {
-            anim::sample_into(rig, Some(clip), t as f32, out);
-            into_motion_space(out, space);
-        };
-        let (mut before, mut current, mut after) = (Pose::default(), Pose::default(), Pose::default());
-        sample(-1, &mut before);
-        sample(0, &mut current);
-
         // frames x bendable bones is within the rig's `max_bone_frames`, checked on loading.
         let mut data = vec![BoneFrame::STILL; frames * nb];
-        for t in 0..frames as i64 {
-            sample(t + 1, &mut after);
-            // The other sampled frame, and whether it comes after (forward difference).
-            let other = if options.causal {
-                (looping || t > 0).then_some((&before, false))
-            } else if looping || t + 1 < frames as i64 {
-                Some((&after, true))
-            } else if t > 0 {
-                Some((&before, false))
-            } else {
-                None
-            };
-            let row = t as usize * nb;
-            solver.solve_frame(&current, other, rig.fps(), &mut data[row..row + nb]);
-            // Move the window on: t-1 <- t <- t+1.
-            std::mem::swap(&mut before, &mut current);
-            std::mem::swap(&mut current, &mut after);
+        let smoothing = options.smoothing.unwrap_or(rig.global_bend().smoothing);
+        if let Smoothing::Steady(s) = smoothing {
+            // Smoothed as it is solved: its filters act before the frame rule and between the
+            // bones of a hinge, not on each bone's finished series.
+            steady::solve_clip(rig, clip, space, &solver, s, options.causal, &mut data);
+        } else {
+            solve_frames(rig, clip, space, &solver, options.causal, &mut data);
         }
-
         if options.straight {
             for cell in &mut data {
                 cell.bend = 0.0;
@@ -76,16 +58,17 @@ impl ClipBends {
                 }
             }
         }
-        let smoothing = options.smoothing.unwrap_or(rig.global_bend().smoothing);
-        let mut series = vec![0.0f32; frames];
-        let mut smoothed = vec![0.0f32; frames];
-        for k in 0..nb {
-            for t in 0..frames {
-                series[t] = data[t * nb + k].bend;
-            }
-            smoothing.smooth_clip(&series, looping, rig.fps(), &mut smoothed);
-            for t in 0..frames {
-                data[t * nb + k].bend = smoothed[t];
+        if !matches!(smoothing, Smoothing::Steady(_)) {
+            let mut series = vec![0.0f32; frames];
+            let mut smoothed = vec![0.0f32; frames];
+            for k in 0..nb {
+                for t in 0..frames {
+                    series[t] = data[t * nb + k].bend;
+                }
+                smoothing.smooth_clip(&series, looping, rig.fps(), &mut smoothed);
+                for t in 0..frames {
+                    data[t * nb + k].bend = smoothed[t];
+                }
             }
         }
         let bones = solver.bones().to_vec();
@@ -179,6 +162,49 @@ impl ClipBends {
         let cell = |b| self.get(frame, b).copied();
         deformers_into(rig, pose, cell, out);
         self.shaping.apply(rig, pose, cell, out);
+    }
+}
+
+/// The paper's frame rule over a clip into `data` (frames x bendable bones, row by row): a
+/// forward difference on every frame, the last frame of a clip that does not loop taking the
+/// step before it; `causal`, a backward difference on every frame.
+fn solve_frames(
+    rig: &Rig,
+    clip: ClipId,
+    space: MotionSpace,
+    solver: &FrameSolver,
+    causal: bool,
+    data: &mut [BoneFrame],
+) {
+    let c = rig.clip(clip);
+    let (frames, looping) = (c.frames() as i64, c.looping());
+    let nb = solver.bones().len();
+    // Poses in the chosen motion space, three at a time (frames t-1, t, t+1): memory
+    // stays one rig's worth whatever the clip's length.
+    let sample = |t: i64, out: &mut Pose| {
+        anim::sample_into(rig, Some(clip), t as f32, out);
+        into_motion_space(out, space);
+    };
+    let (mut before, mut current, mut after) = (Pose::default(), Pose::default(), Pose::default());
+    sample(-1, &mut before);
+    sample(0, &mut current);
+    for t in 0..frames {
+        sample(t + 1, &mut after);
+        // The other sampled frame, and whether it comes after (forward difference).
+        let other = if causal {
+            (looping || t > 0).then_some((&before, false))
+        } else if looping || t + 1 < frames {
+            Some((&after, true))
+        } else if t > 0 {
+            Some((&before, false))
+        } else {
+            None
+        };
+        let row = t as usize * nb;
+        solver.solve_frame(&current, other, rig.fps(), &mut data[row..row + nb]);
+        // Move the window on: t-1 <- t <- t+1.
+        std::mem::swap(&mut before, &mut current);
+        std::mem::swap(&mut current, &mut after);
     }
 }
 

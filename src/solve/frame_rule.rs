@@ -9,6 +9,8 @@ use crate::anim::Pose;
 use crate::bend::{self, BendParams, BendSolution, BoneMotion};
 use crate::rig2d::{BoneId, MotionSpace, Rig};
 
+use crate::smoothing::steady::pair_weight;
+
 use super::options::BendTuning;
 
 /// One bendable bone on one frame of a solved clip.
@@ -99,6 +101,47 @@ struct BoneSetup {
     child: Option<BoneId>,
     /// The hinge partner and its limit, and the partner's column.
     hinge: Option<(BoneId, f32, Option<usize>)>,
+}
+
+impl BoneSetup {
+    /// The bone's solution on a frame, from `start` (its own, or its pair's) to its end; see
+    /// [`FrameSolver::solve_frame`] for `other` and `fps`.
+    fn solve(&self, now: &Pose, other: Option<(&Pose, bool)>, fps: f32, start: Vec2) -> BendSolution {
+        let Some((o, forward)) = other else {
+            return BendSolution::STILL;
+        };
+        let end = now.bone(self.bone).end;
+        let moved = o.bone(self.bone).end;
+        // The solve reads motion as j2_next - j2: a backward difference is handed over as
+        // the same step taken forward from j2.
+        let j2_next = if forward { moved } else { end + (end - moved) };
+        let motion = BoneMotion {
+            j1: start,
+            j2: end,
+            j2_next,
+            j3: self.child.map(|c| now.bone(c).end),
+        };
+        bend::solve(&motion, &BendParams { fps, ..self.params })
+    }
+}
+
+/// One bendable bone on one frame in parts, for a smoothing that blends a hinge into its pair
+/// over time ([`FrameSolver::solve_parts`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct FrameParts {
+    /// The bone's own solution, at its limit too.
+    pub(crate) own: BendSolution,
+    /// For the lower bone of a hinge: the pair's combined solution, how far its arc is faded
+    /// in by the hinge's angle ([`pair_weight`]), and the parent's cell.
+    pub(crate) pair: Option<(BendSolution, f32, Option<usize>)>,
+}
+
+impl FrameParts {
+    /// A bone that did not move.
+    pub(crate) const STILL: FrameParts = FrameParts {
+        own: BendSolution::STILL,
+        pair: None,
+    };
 }
 
 /// The bends of every bendable bone on one frame, from the pose of that frame and of the other
@@ -192,23 +235,7 @@ impl FrameSolver {
             let hyper = setup
                 .hinge
                 .filter(|&(p, limit, _)| pair_is_hyperextended(now, p, b, limit, self.hinge_tolerance));
-            let end = now.bone(b).end;
-            let solve_from = |start: Vec2| match other {
-                None => BendSolution::STILL,
-                Some((o, forward)) => {
-                    let moved = o.bone(b).end;
-                    // The solve reads motion as j2_next - j2: a backward difference is
-                    // handed over as the same step taken forward from j2.
-                    let j2_next = if forward { moved } else { end + (end - moved) };
-                    let motion = BoneMotion {
-                        j1: start,
-                        j2: end,
-                        j2_next,
-                        j3: setup.child.map(|c| now.bone(c).end),
-                    };
-                    bend::solve(&motion, &BendParams { fps, ..setup.params })
-                }
-            };
+            let solve_from = |start: Vec2| setup.solve(now, other, fps, start);
             let start = hyper.map_or(now.bone(b).start, |(p, _, _)| now.bone(p).start);
             let solution = solve_from(start);
             let mut cell = BoneFrame {
@@ -238,6 +265,34 @@ impl FrameSolver {
             if let Some((_, _, Some(pk))) = hyper {
                 out[pk] = cell;
             }
+        }
+    }
+}
+
+impl FrameSolver {
+    /// As [`FrameSolver::solve_frame`], in parts: every bone's own solution, at its hinge's
+    /// limit too, and for every hinge its pair's solution and weight, on every frame.
+    pub(crate) fn solve_parts(
+        &self,
+        now: &Pose,
+        other: Option<(&Pose, bool)>,
+        fps: f32,
+        out: &mut [FrameParts],
+    ) {
+        assert_eq!(
+            out.len(),
+            self.setups.len(),
+            "solve_parts: one cell per bendable bone"
+        );
+        for (setup, cell) in self.setups.iter().zip(out.iter_mut()) {
+            let b = setup.bone;
+            let own = setup.solve(now, other, fps, now.bone(b).start);
+            let pair = setup.hinge.map(|(p, limit, pk)| {
+                let (j0, j1, j2) = (now.bone(p).start, now.bone(b).start, now.bone(b).end);
+                let weight = pair_weight(bend::interior_angle(j0, j1, j2), limit, self.hinge_tolerance);
+                (setup.solve(now, other, fps, j0), weight, pk)
+            });
+            *cell = FrameParts { own, pair };
         }
     }
 }

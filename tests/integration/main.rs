@@ -29,6 +29,7 @@ mod cli_parallel;
 mod cli_render;
 #[cfg(feature = "cli")]
 mod curves_cli;
+mod end_art;
 #[cfg(feature = "render")]
 mod export;
 mod format_doc;
@@ -44,6 +45,7 @@ mod line_of_action;
 mod lottie;
 #[cfg(feature = "cli")]
 mod lottie_cli;
+mod no_pops;
 mod path_data;
 mod properties;
 mod realtime;

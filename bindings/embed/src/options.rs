@@ -49,11 +49,12 @@ impl OptionWords<'_> {
             straight: self.straight,
             sbend: self.sbend,
             bend_torso: self.bend_torso,
+            follow_ends: SolveOptions::default().follow_ends,
         })
     }
 
-    /// The options of a real-time bender: its smoothing (a spring when none is given, as
-    /// [`RealtimeOptions::default`]) in its causal form, and the tuning.
+    /// The options of a real-time bender: its smoothing (the steady smoothing when none is
+    /// given, as [`RealtimeOptions::default`]) in its causal form, and the tuning.
     ///
     /// # Errors
     /// As [`OptionWords::solve_options`]; also for a smoothing that looks ahead (`gaussian`)
@@ -79,6 +80,7 @@ impl OptionWords<'_> {
         Ok(RealtimeOptions {
             smoothing,
             tuning: self.tuning()?,
+            follow_ends: RealtimeOptions::default().follow_ends,
         })
     }
 
@@ -156,7 +158,7 @@ mod tests {
                 smoothing: Some("wobbly"),
                 ..OptionWords::default()
             }),
-            "unknown smoothing \"wobbly\"; possible values: none, paper, gaussian, spring"
+            "unknown smoothing \"wobbly\"; possible values: none, paper, gaussian, spring, steady"
         );
         assert_eq!(
             err(OptionWords {

@@ -56,6 +56,7 @@ pub const SOLVE_OPTIONS: SolveOptions = SolveOptions {
     straight: false,
     sbend: false,
     bend_torso: false,
+    follow_ends: true,
 };
 
 /// The options of the joint-fed bender: smoothing `paper` (one tick late), `v_max` 300.
@@ -68,6 +69,7 @@ pub const JOINT_BENDER_OPTIONS: RealtimeOptions = RealtimeOptions {
         motion_space: None,
         hyper_blend: None,
     },
+    follow_ends: true,
 };
 
 /// Tick `i`'s length in seconds: 60 Hz with a deterministic jitter of +-25%.
