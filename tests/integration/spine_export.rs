@@ -281,7 +281,13 @@ fn a_frame_drawn_from_the_runtimes_meshes_looks_like_the_still() {
     std::fs::create_dir_all(&out).unwrap();
     for (clip, frame) in [("walk", 7), ("throw", 24)] {
         let id = rig.clip_id(clip).unwrap();
-        let r = ClipRenderer::new(&rig, id, &SolveOptions::default(), &settings()).unwrap();
+        // The export keeps end art (hands, shoes) on its own bone, as `--end-art rigid` draws
+        // it: turning it with the limb's end would need a rotate timeline of its own.
+        let rigid_ends = SolveOptions {
+            follow_ends: false,
+            ..SolveOptions::default()
+        };
+        let r = ClipRenderer::new(&rig, id, &rigid_ends, &settings()).unwrap();
         let expected = r.frame_pixmap(frame).unwrap();
         let skeleton = posed(&data, clip, frame as f32 / rig.fps());
         let bg = settings().background;
