@@ -60,6 +60,6 @@ pub fn curves(a: &CurvesArgs) -> anyhow::Result<()> {
     })?;
     let png = encode_png(&pixmap, PngCompression::default()).context("encoding the curves")?;
     write_file(&a.output, &png, a.force)?;
-    eprintln!("wrote {}", a.output.display());
+    super::messages::note(format_args!("wrote {}", a.output.display()));
     Ok(())
 }

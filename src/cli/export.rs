@@ -3,7 +3,8 @@
 
 use anyhow::Context;
 use rayon::prelude::*;
-use std::path::PathBuf;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
 
 use toonbend::export::{
     GeometryFile, LottieOptions, compare_lottie_json, dotlottie, frame_geometry, frame_svg, lottie_json,
@@ -13,8 +14,10 @@ use toonbend::{ClipId, Rig};
 
 use super::common::{choose_clip, load_rig};
 use super::fault::bad_input;
+use super::frames::ordered;
 use super::look::{LookArgs, frames_asked, progress_bar};
-use super::output::{FrameRange, atomic_write, check_out_dir, check_output, create_out_dir, write_file};
+use super::output::{FrameRange, PendingFile, check_out_dir, check_output, create_out_dir, write_file};
+use super::render::claim_frame_dir;
 use toonbend::encode::frame_file_name as frame_file;
 
 /// The name of the one file `--single-file` writes.
@@ -141,9 +144,6 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
         check_output(&a.out.join(SINGLE_FILE), a.force)?;
     }
     let renderer = look.renderer(&rig, &a.rig, clip)?;
-    create_out_dir(&a.out)?;
-
-    let bar = progress_bar(a.quiet, (range.last - range.first + 1) as u64);
     let ext = match a.format {
         ExportFormat::Svg => "svg",
         ExportFormat::Json => "json",
@@ -151,18 +151,17 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
             unreachable!("a Lottie or Spine export is written above")
         }
     };
+    create_out_dir(&a.out)?;
+    let _lock = if a.single_file {
+        claim_frame_dir(&a.out, false, a.force, std::iter::once(a.out.join(SINGLE_FILE)))?
+    } else {
+        let names = (range.first..=range.last).map(|t| a.out.join(frame_file(t, frames, ext)));
+        claim_frame_dir(&a.out, a.frames.is_some(), a.force, names)?
+    };
+
+    let bar = progress_bar(a.quiet, (range.last - range.first + 1) as u64);
     if a.single_file {
-        let mut file = GeometryFile::new(&renderer);
-        file.frames = (range.first..=range.last)
-            .into_par_iter()
-            .map(|t| {
-                let g = frame_geometry(&renderer, t).context("exporting");
-                bar.inc(1);
-                g
-            })
-            .collect::<anyhow::Result<_>>()?;
-        let bytes = serde_json::to_vec(&file).context("encoding JSON")?;
-        atomic_write(&a.out.join(SINGLE_FILE), &bytes)?;
+        single_file(&renderer, &a.out.join(SINGLE_FILE), range, a.force, &bar)?;
     } else {
         (range.first..=range.last)
             .into_par_iter()
@@ -179,13 +178,54 @@ pub fn export(a: &ExportArgs) -> anyhow::Result<()> {
                         unreachable!("a Lottie or Spine export is written above")
                     }
                 };
-                atomic_write(&a.out.join(frame_file(t, frames, ext)), &bytes)?;
+                write_file(&a.out.join(frame_file(t, frames, ext)), &bytes, a.force)?;
                 bar.inc(1);
                 Ok(())
             })?;
     }
     bar.finish_and_clear();
     Ok(())
+}
+
+/// `--single-file`: the [`GeometryFile`] of every frame of `range`, streamed: frames are made
+/// in parallel a window at a time and written in order, so memory does not grow with the
+/// clip. The bytes are those of `serde_json::to_vec` of the whole file.
+fn single_file(
+    renderer: &ClipRenderer<'_>,
+    path: &Path,
+    range: FrameRange,
+    force: bool,
+    bar: &indicatif::ProgressBar,
+) -> anyhow::Result<()> {
+    let shown = path.display().to_string();
+    let cannot_write = || format!("{shown}: cannot write");
+    // The file's fields with no frames; `frames` comes last, so its `[]}` closes the text.
+    let head = serde_json::to_string(&GeometryFile::new(renderer)).context("encoding JSON")?;
+    let head = head
+        .strip_suffix("[]}")
+        .context("encoding JSON: the geometry file does not end with its frames")?;
+    let mut file = PendingFile::create(path, force)?;
+    file.writer()
+        .write_all(head.as_bytes())
+        .with_context(cannot_write)?;
+    let window = 4 * rayon::current_num_threads();
+    ordered(
+        range.first..range.last + 1,
+        window,
+        || Ok(()),
+        |(), t| frame_geometry(renderer, t).context("exporting"),
+        |t, geometry| {
+            let out = file.writer();
+            if t > range.first {
+                out.write_all(b",").with_context(cannot_write)?;
+            }
+            serde_json::to_writer(&mut *out, &geometry).with_context(cannot_write)?;
+            bar.inc(1);
+            Ok(())
+        },
+    )?;
+    file.writer().write_all(b"]}").with_context(cannot_write)?;
+    file.commit()
 }
 
 /// `--format lottie`: one file, written whole or not at all.

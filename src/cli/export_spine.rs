@@ -8,7 +8,7 @@ use toonbend::export::spine::{SpineOptions, spine_files};
 use super::common::{choose_clip, load_rig};
 use super::fault::bad_input;
 use super::look::LookArgs;
-use super::output::{atomic_write, check_out_dir, check_output, create_out_dir};
+use super::output::{check_out_dir, check_output, create_out_dir, write_file};
 
 /// Writes `DIR/NAME.json`, `DIR/NAME.atlas` and `DIR/NAME.png`: every clip of the rig (or the
 /// one asked for) as an animation.
@@ -75,9 +75,9 @@ pub fn export_spine(
     )
     .context("exporting")?;
     create_out_dir(out)?;
-    atomic_write(&paths[0], files.json.as_bytes())?;
-    atomic_write(&paths[1], files.atlas.as_bytes())?;
-    atomic_write(&paths[2], &files.png)?;
+    write_file(&paths[0], files.json.as_bytes(), force)?;
+    write_file(&paths[1], files.atlas.as_bytes(), force)?;
+    write_file(&paths[2], &files.png, force)?;
     Ok(())
 }
 

@@ -9,6 +9,7 @@ use toonbend::{ClipBends, ClipId, Rig, Smoothing, SolveOptions};
 
 use super::common::{BUILTIN_WALKER, BendFlags, choose_clip, load_rig};
 use super::fault::bad_input;
+use super::messages::Said;
 use super::output::{Size, check_extension, check_output, parse_size, write_file};
 
 /// `toonbend compare RIG -o FILE.png [--gif FILE.gif]`.
@@ -172,11 +173,14 @@ pub fn compare(a: &CompareArgs) -> anyhow::Result<()> {
         paper_row: a.paper_row,
         ghost: a.ghost,
     };
+    let mut said = Said::default();
     jobs.sheet(&a.output, &look, a.size)?;
+    said.line(format_args!("wrote {}", a.output.display()));
     if let Some(gif) = &a.gif {
         jobs.gif(gif, a.size.unwrap_or(GIF_CELL))?;
+        said.line(format_args!("wrote {}", gif.display()));
     }
-    Ok(())
+    said.finish()
 }
 
 pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
@@ -202,7 +206,10 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
         options: SolveOptions::default(),
         force: a.force,
     };
-    jobs.sweep(&a.output, a.frame, &a.b_max, a.size)
+    jobs.sweep(&a.output, a.frame, &a.b_max, a.size)?;
+    let mut said = Said::default();
+    said.line(format_args!("wrote {}", a.output.display()));
+    said.finish()
 }
 
 /// What a comparison sheet shows, beside its bends.
@@ -280,9 +287,7 @@ impl Jobs<'_> {
             Vec::new(),
         )
         .map_err(|e| figure_error(e, "the animated comparison"))?;
-        write_file(path, &bytes, self.force)?;
-        println!("wrote {}", path.display());
-        Ok(())
+        write_file(path, &bytes, self.force)
     }
 
     fn sweep(&self, path: &Path, frame: usize, b_max: &[f32], cell: Option<Size>) -> anyhow::Result<()> {
@@ -308,17 +313,13 @@ impl Jobs<'_> {
         let json =
             toonbend::export::lottie_json(&renderer, frames, &toonbend::export::LottieOptions::default())
                 .map_err(|e| anyhow::Error::new(e).context("the Lottie walk"))?;
-        write_file(path, json.as_bytes(), self.force)?;
-        println!("wrote {}", path.display());
-        Ok(())
+        write_file(path, json.as_bytes(), self.force)
     }
 
     fn write_png(&self, path: &Path, pixmap: &tiny_skia::Pixmap) -> anyhow::Result<()> {
         let png = encode_png(pixmap, PngCompression::default())
             .with_context(|| format!("{}: cannot encode", path.display()))?;
-        write_file(path, &png, self.force)?;
-        println!("wrote {}", path.display());
-        Ok(())
+        write_file(path, &png, self.force)
     }
 }
 
@@ -380,13 +381,18 @@ pub fn demo(a: &DemoArgs) -> anyhow::Result<()> {
         paper_row: true,
         ghost: true,
     };
+    let mut said = Said::default();
+    let mut wrote = |i: usize| said.line(format_args!("wrote {}", path(DEMO_FILES[i]).display()));
     jobs(walk).sheet(&path(DEMO_FILES[0]), &look(10, 5), None)?;
+    wrote(0);
     jobs(walk).gif(&path(DEMO_FILES[1]), GIF_CELL)?;
+    wrote(1);
     jobs(run).sheet(&path(DEMO_FILES[2]), &look(8, 8), None)?;
+    wrote(2);
     let curves = figure::plot_curves(&CurvePlot::default()).map_err(|e| figure_error(e, "the curves"))?;
     let curves = encode_png(&curves, PngCompression::default()).context("encoding the curves")?;
     write_file(&path(DEMO_FILES[3]), &curves, a.force)?;
-    println!("wrote {}", path(DEMO_FILES[3]).display());
+    wrote(3);
     // Figure 9 recreates the paper's: its method.
     let frame = liveliest_frame(&rig, walk);
     let paper = Jobs {
@@ -394,5 +400,8 @@ pub fn demo(a: &DemoArgs) -> anyhow::Result<()> {
         ..jobs(walk)
     };
     paper.sweep(&path(DEMO_FILES[4]), frame, &[0.0, 30.0, 60.0, 120.0], None)?;
-    jobs(walk).lottie(&path(DEMO_FILES[5]))
+    wrote(4);
+    jobs(walk).lottie(&path(DEMO_FILES[5]))?;
+    wrote(5);
+    said.finish()
 }

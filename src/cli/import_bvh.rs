@@ -65,12 +65,12 @@ pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
 
     let r = &imported.report;
     if let Some(ratio) = r.first_frame_jump {
-        eprintln!(
-            "warning: {shown}: frame {} jumps to the next {ratio:.0} times as far as the frames after \
+        super::messages::warn(format_args!(
+            "{shown}: frame {} jumps to the next {ratio:.0} times as far as the frames after \
              it move (an added T-pose?); --first-frame {} skips it",
             a.first_frame,
             a.first_frame + 1
-        );
+        ));
     }
     let limbs: Vec<String> = r
         .limbs

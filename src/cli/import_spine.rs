@@ -66,7 +66,9 @@ pub fn import_spine(a: &ImportSpineArgs) -> anyhow::Result<()> {
 
     let r = &imported.report;
     for c in &r.ignored_constraints {
-        eprintln!("warning: {shown}: {c} left out (--ignore-constraints): the bones move as keyed");
+        super::messages::warn(format_args!(
+            "{shown}: {c} left out (--ignore-constraints): the bones move as keyed"
+        ));
     }
     let mut out = std::io::stdout().lock();
     writeln!(

@@ -14,9 +14,10 @@ mod import_spine;
 mod input;
 mod inspect;
 mod look;
-
+mod messages;
 mod output;
 mod render;
+mod temp_files;
 
 use clap::{Parser, Subcommand};
 
@@ -81,6 +82,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         limits.max_file_bytes = mb << 20;
     }
     input::set_limits(limits);
+    temp_files::remove_on_interrupt();
     match cli.command {
         Command::Validate(a) => inspect::validate(&a),
         Command::Inspect(a) => inspect::inspect(&a),

@@ -1,21 +1,21 @@
 //! Writing output files safely: never a half-written file (everything goes to a temporary
-//! file beside the target, renamed at the end), never an overwrite without `--force`, every
-//! check before the first byte.
+//! file beside the target, renamed at the end), never an overwrite without `--force` (checked
+//! first and held by a rename that does not replace), never a write through a link or over
+//! anything but a regular file, every check before the first byte.
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::Context;
+use tempfile::NamedTempFile;
 
 use super::fault::bad_input;
+use super::temp_files;
 
-/// Makes temporary names unique when several files are written at once.
-static TEMP_SERIAL: AtomicU64 = AtomicU64::new(0);
-
-/// Checks that `path` can be written: its directory exists, it is not a directory, and it
-/// does not exist unless `force`.
+/// Checks that `path` can be written: its directory exists, and it is absent, or (with
+/// `force`) a regular file. A directory, a symbolic link (dangling or not), a device, a pipe
+/// or a socket is refused with or without `force`: a link is neither followed nor replaced.
 pub fn check_output(path: &Path, force: bool) -> anyhow::Result<()> {
     if let Some(dir) = path.parent()
         && !dir.as_os_str().is_empty()
@@ -32,11 +32,23 @@ pub fn check_output(path: &Path, force: bool) -> anyhow::Result<()> {
             "{}: is a directory, expected a file name",
             path.display()
         ))),
+        Ok(m) if m.file_type().is_symlink() => Err(bad_input(format!(
+            "{}: is a symbolic link; toonbend neither writes through a link nor replaces one, \
+             with or without --force (remove it, or name the file it points to)",
+            path.display()
+        ))),
+        Ok(m) if !m.is_file() => Err(bad_input(format!(
+            "{}: exists and is not a regular file (a device, a pipe or a socket); --force \
+             replaces only regular files",
+            path.display()
+        ))),
         Ok(_) if !force => Err(bad_input(format!(
             "{}: the file exists (use --force to overwrite it)",
             path.display()
         ))),
-        _ => Ok(()),
+        Ok(_) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(anyhow::Error::new(e).context(format!("{}: cannot write", path.display()))),
     }
 }
 
@@ -56,42 +68,41 @@ pub fn check_extension(path: &Path, ext: &str) -> anyhow::Result<()> {
     }
 }
 
-/// A file being written under a temporary name; [`PendingFile::commit`] moves it into place,
-/// and dropping it uncommitted removes it.
+/// A file being written under a temporary name in its directory ([`temp_files`]);
+/// [`PendingFile::commit`] moves it into place, and dropping it uncommitted removes it.
 pub struct PendingFile {
-    tmp: PathBuf,
     dest: PathBuf,
     force: bool,
-    out: Option<BufWriter<File>>,
+    /// The temporary file's name, listed for removal on an interrupt until forgotten.
+    tmp: PathBuf,
+    out: Option<BufWriter<NamedTempFile>>,
 }
 
 impl PendingFile {
     /// Starts writing `dest` (checked with [`check_output`]).
     pub fn create(dest: &Path, force: bool) -> anyhow::Result<PendingFile> {
         check_output(dest, force)?;
-        let name = dest
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let serial = TEMP_SERIAL.fetch_add(1, Ordering::Relaxed);
-        let tmp = dest.with_file_name(format!(".{name}.{}-{serial}.tmp", std::process::id()));
-        let file = File::create(&tmp).with_context(|| format!("{}: cannot create", dest.display()))?;
+        let dir = dest.parent().unwrap_or(Path::new(""));
+        let file =
+            temp_files::create_in(dir).with_context(|| format!("{}: cannot create", dest.display()))?;
         Ok(PendingFile {
-            tmp,
             dest: dest.to_path_buf(),
             force,
+            tmp: file.path().to_path_buf(),
             out: Some(BufWriter::new(file)),
         })
     }
 
     /// Where to write.
-    pub fn writer(&mut self) -> &mut BufWriter<File> {
+    pub fn writer(&mut self) -> &mut BufWriter<NamedTempFile> {
         self.out
             .as_mut()
             .expect("a pending file has its writer until commit")
     }
 
-    /// Flushes, syncs and renames the file into place.
+    /// Flushes, syncs and renames the file into place: without `force` by a rename that fails
+    /// if the target appeared meanwhile (another run's output is never replaced); with it,
+    /// over a regular file only.
     pub fn commit(mut self) -> anyhow::Result<()> {
         let shown = self.dest.display().to_string();
         let out = self
@@ -102,22 +113,33 @@ impl PendingFile {
             .into_inner()
             .map_err(|e| e.into_error())
             .with_context(|| format!("{shown}: cannot write"))?;
-        file.sync_all()
+        file.as_file()
+            .sync_all()
             .with_context(|| format!("{shown}: cannot write"))?;
-        drop(file);
-        // Checked again: the file may have appeared while we worked.
+        // Checked again: something may have appeared while we worked.
         check_output(&self.dest, self.force)?;
-        std::fs::rename(&self.tmp, &self.dest).with_context(|| format!("{shown}: cannot write"))?;
-        Ok(())
+        let placed = if self.force {
+            file.persist(&self.dest).map(drop)
+        } else {
+            file.persist_noclobber(&self.dest).map(drop)
+        };
+        match placed {
+            Ok(()) => Ok(()),
+            Err(e) if e.error.kind() == std::io::ErrorKind::AlreadyExists => Err(bad_input(format!(
+                "{shown}: the file appeared while this run wrote it (another run?); left as it is \
+                 (use --force to overwrite it)"
+            ))),
+            // Dropping the error removes the temporary file.
+            Err(e) => Err(anyhow::Error::new(e.error).context(format!("{shown}: cannot write"))),
+        }
     }
 }
 
 impl Drop for PendingFile {
     fn drop(&mut self) {
-        if self.out.is_some() || self.tmp.exists() {
-            self.out = None;
-            let _ = std::fs::remove_file(&self.tmp);
-        }
+        // The temporary file is renamed (committed) or removed by its own drop.
+        self.out = None;
+        temp_files::forget(&self.tmp);
     }
 }
 
@@ -129,12 +151,6 @@ pub fn write_file(path: &Path, bytes: &[u8], force: bool) -> anyhow::Result<()> 
         .write_all(bytes)
         .with_context(|| format!("{}: cannot write", path.display()))?;
     pending.commit()
-}
-
-/// Writes `bytes` to `path`, replacing what is there: for callers that checked every output
-/// before the first byte (a render's frames).
-pub fn atomic_write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    write_file(path, bytes, true)
 }
 
 /// Checks that `dir` can take new output: absent (it is created later by
@@ -150,7 +166,15 @@ pub fn check_out_dir(dir: &Path, force: bool) -> anyhow::Result<()> {
         Ok(_) => {
             let mut entries =
                 std::fs::read_dir(dir).with_context(|| format!("{}: cannot list", dir.display()))?;
-            if !force && entries.next().is_some() {
+            // A temporary file of ours (another run's, or a stale one) is not output.
+            let is_output = |e: &std::io::Result<std::fs::DirEntry>| {
+                e.as_ref().map_or(true, |e| {
+                    let name = e.file_name();
+                    let name = name.to_string_lossy();
+                    !(name.starts_with(temp_files::TEMP_PREFIX) && name.ends_with(temp_files::TEMP_SUFFIX))
+                })
+            };
+            if !force && entries.any(|e| is_output(&e)) {
                 return Err(bad_input(format!(
                     "{}: the directory is not empty (use --force to write into it)",
                     dir.display()
@@ -164,6 +188,40 @@ pub fn check_out_dir(dir: &Path, force: bool) -> anyhow::Result<()> {
 /// Creates the output directory and its parents.
 pub fn create_out_dir(dir: &Path) -> anyhow::Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create the directory", dir.display()))
+}
+
+/// A lock on an output directory, held (and released) with the process's open directory.
+pub struct DirLock {
+    _dir: Option<File>,
+}
+
+/// Locks `dir` (which exists) for this run: exclusively, or `shared` for a shard of a shot
+/// (`--frames A..B`, whose shards write different frames into one directory). Another run
+/// holding it the other way makes this one fail at once, naming the directory. Where the file
+/// system cannot lock (some network file systems), says so on stderr and goes on unlocked.
+pub fn lock_out_dir(dir: &Path, shared: bool) -> anyhow::Result<DirLock> {
+    let handle = File::open(dir).with_context(|| format!("{}: cannot open the directory", dir.display()))?;
+    let locked = if shared {
+        handle.try_lock_shared()
+    } else {
+        handle.try_lock()
+    };
+    match locked {
+        Ok(()) => Ok(DirLock { _dir: Some(handle) }),
+        Err(std::fs::TryLockError::WouldBlock) => Err(bad_input(format!(
+            "{}: another toonbend run is writing into this directory; wait for it to finish \
+             or choose another directory",
+            dir.display()
+        ))),
+        Err(std::fs::TryLockError::Error(e)) => {
+            super::messages::warn(format_args!(
+                "{}: cannot lock the directory ({e}): a second run writing into it at the same \
+                 time would not be stopped",
+                dir.display()
+            ));
+            Ok(DirLock { _dir: None })
+        }
+    }
 }
 
 /// A canvas size given as `WxH`.

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use toonbend::Rig;
 use toonbend::encode::{
-    ApngWriter, GIF_MAX_FPS, GifOptions, GifWriter, PngCompression, PngDirectory, encode_png,
+    ApngWriter, GIF_MAX_FPS, GifOptions, GifWriter, PngCompression, PngDirectory, encode_png, frame_file_name,
 };
 use toonbend::render::{ClipRenderer, FrameWorker};
 
@@ -16,7 +16,8 @@ use super::fault::bad_input;
 use super::frames::{encode_frames, pool, thread_count, write_png_files};
 use super::look::{LookArgs, frames_asked, progress_bar};
 use super::output::{
-    FrameRange, PendingFile, atomic_write, check_extension, check_out_dir, check_output, create_out_dir,
+    FrameRange, PendingFile, check_extension, check_out_dir, check_output, create_out_dir, lock_out_dir,
+    write_file,
 };
 
 /// `toonbend render RIG --out DIR` (and/or `--apng FILE`, `--gif FILE`).
@@ -123,10 +124,12 @@ fn check_animations(a: &RenderArgs, rig: &Rig) -> anyhow::Result<()> {
             })?;
         }
         check_output(path, a.force)?;
+        check_not_a_frame(path, a.out.as_deref())?;
     }
     if let Some(path) = &a.gif {
         check_extension(path, "gif")?;
         check_output(path, a.force)?;
+        check_not_a_frame(path, a.out.as_deref())?;
         if rig.fps() > GIF_MAX_FPS {
             return Err(bad_input(format!(
                 "--gif: the rig plays at {} frames per second; a GIF plays at most {GIF_MAX_FPS}",
@@ -144,6 +147,56 @@ fn check_animations(a: &RenderArgs, rig: &Rig) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Refuses an animation file that would take a frame's name in the frame directory `out`: it
+/// would replace a frame, or a frame would replace it.
+fn check_not_a_frame(animation: &Path, out: Option<&Path>) -> anyhow::Result<()> {
+    let Some(out) = out else { return Ok(()) };
+    let name = animation.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+    let digits = name
+        .strip_prefix("frame_")
+        .and_then(|n| n.get(..n.len().saturating_sub(4)))
+        .unwrap_or_default();
+    let frame_like = name.to_ascii_lowercase().ends_with(".png")
+        && !digits.is_empty()
+        && digits.bytes().all(|b| b.is_ascii_digit());
+    let parent = animation
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let same_dir = match (parent.canonicalize(), out.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => parent == out,
+    };
+    if frame_like && same_dir {
+        return Err(bad_input(format!(
+            "{}: is a frame's name in the frame directory {}; name the animation otherwise",
+            animation.display(),
+            out.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Locks the frame directory `dir` (made by now) and checks, before the first frame is
+/// drawn, that no run wrote into it since it was first checked and that every frame's name is
+/// free (or, with `--force`, a regular file). A shard (`--frames`) shares the lock with the
+/// other shards of its shot; a whole render holds it alone.
+pub fn claim_frame_dir(
+    dir: &Path,
+    shard: bool,
+    force: bool,
+    names: impl Iterator<Item = PathBuf>,
+) -> anyhow::Result<super::output::DirLock> {
+    let lock = lock_out_dir(dir, shard)?;
+    if !shard {
+        check_out_dir(dir, force)?;
+    }
+    for path in names {
+        check_output(&path, force)?;
+    }
+    Ok(lock)
+}
+
 pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
     // Every check comes before the first byte is written.
@@ -157,9 +210,14 @@ pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
     let renderer = look.renderer(&rig, &a.rig, clip)?;
     let threads = thread_count(a.threads);
     let pool = pool(threads)?;
-    if let Some(out) = &a.out {
-        create_out_dir(out)?;
-    }
+    let _lock = match &a.out {
+        Some(out) => {
+            create_out_dir(out)?;
+            let names = (range.first..=range.last).map(|t| out.join(frame_file_name(t, frames, "png")));
+            Some(claim_frame_dir(out, a.frames.is_some(), a.force, names)?)
+        }
+        None => None,
+    };
 
     let bar = progress_bar(a.quiet, (range.last - range.first + 1) as u64);
     let job = Job {
@@ -167,6 +225,7 @@ pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
         out: a.out.as_deref(),
         frames,
         compression: a.png.compression(),
+        force: a.force,
         bar: &bar,
     };
     let frames = range.first..range.last + 1;
@@ -185,6 +244,8 @@ struct Job<'a> {
     /// Frames in the full render, for the file names.
     frames: usize,
     compression: PngCompression,
+    /// Whether a frame may replace a file of its name (else the name must stay free).
+    force: bool,
     bar: &'a ProgressBar,
 }
 
@@ -204,7 +265,7 @@ impl Job<'_> {
         dir: &Path,
     ) -> PngDirectory<impl Fn(&Path, &[u8]) -> std::io::Result<()> + Send + Sync> {
         PngDirectory::new(dir, self.frames, self.compression, |path: &Path, bytes: &[u8]| {
-            atomic_write(path, bytes).map_err(std::io::Error::other)
+            write_file(path, bytes, self.force).map_err(std::io::Error::other)
         })
     }
 
@@ -288,5 +349,5 @@ pub fn still(a: &StillArgs) -> anyhow::Result<()> {
     let renderer = look.renderer(&rig, &a.rig, clip)?;
     let pixmap = renderer.frame_pixmap(a.frame).context("rendering")?;
     let png = encode_png(&pixmap, a.png.compression()).context("encoding")?;
-    atomic_write(&a.out, &png)
+    write_file(&a.out, &png, a.force)
 }

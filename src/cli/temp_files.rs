@@ -1,0 +1,194 @@
+//! The temporary files outputs are written under before they are renamed into place: created
+//! exclusively under a random name, removed when the program is interrupted, and recognised
+//! (and removed) by a later run once the run that made them is gone.
+//!
+//! A name is `.toonbend-HOST-PID-RANDOM.tmp`, whatever the output is called: short (an output
+//! name of 255 bytes still has a temporary name that fits), hidden, and telling which machine
+//! and process it belongs to, so that a run on another machine sharing the directory (a render
+//! farm's shot folder) never takes a live file of another machine for a stale one.
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard};
+
+use tempfile::NamedTempFile;
+
+/// What every temporary name starts with.
+pub const TEMP_PREFIX: &str = ".toonbend-";
+/// What every temporary name ends with.
+pub const TEMP_SUFFIX: &str = ".tmp";
+/// Random characters in a name: 62^10 names, so a planted file is never guessed in advance.
+const RANDOM_CHARS: usize = 10;
+/// The longest host name kept in a temporary name.
+const HOST_CHARS: usize = 32;
+/// How the program exits when interrupted (128 + SIGINT, as shells report it).
+pub const INTERRUPTED_EXIT: i32 = 130;
+
+/// The temporary files of this process that exist now.
+static LIVE: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+/// The directories already searched for stale temporary files.
+static SWEPT: Mutex<Option<HashSet<PathBuf>>> = Mutex::new(None);
+
+fn live() -> MutexGuard<'static, Vec<PathBuf>> {
+    // A thread that panicked holding the list left it whole: each step is one push or remove.
+    LIVE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// This machine's name as it goes into a temporary name (letters, digits, `.` and `_`), or
+/// `None` where the system does not tell it.
+fn host() -> Option<String> {
+    let name = std::fs::read_to_string("/proc/sys/kernel/hostname").ok()?;
+    let name: String = name
+        .trim()
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '.' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .take(HOST_CHARS)
+        .collect();
+    (!name.is_empty()).then_some(name)
+}
+
+/// The start of this process's temporary names.
+fn own_prefix() -> String {
+    let host = host().unwrap_or_else(|| "unknown".to_string());
+    format!("{TEMP_PREFIX}{host}-{}-", std::process::id())
+}
+
+/// The host and process id a temporary name of ours tells, if it is one.
+fn owner(name: &str) -> Option<(&str, u32)> {
+    let inner = name.strip_prefix(TEMP_PREFIX)?.strip_suffix(TEMP_SUFFIX)?;
+    let (host_pid, random) = inner.rsplit_once('-')?;
+    let (host, pid) = host_pid.rsplit_once('-')?;
+    if random.len() != RANDOM_CHARS || host.is_empty() {
+        return None;
+    }
+    Some((host, pid.parse().ok()?))
+}
+
+/// Whether process `pid` of this machine is running; `None` where the system cannot tell.
+fn running(pid: u32) -> Option<bool> {
+    let proc = Path::new("/proc");
+    if !proc.join("self").exists() {
+        return None;
+    }
+    Some(proc.join(pid.to_string()).exists())
+}
+
+/// Removes the temporary files in `dir` left by runs of this machine that are gone (killed
+/// before they could clean up). Once per directory and process; files of other machines, of
+/// running processes and any name not of our form are left alone.
+fn sweep_stale(dir: &Path) {
+    {
+        let mut swept = SWEPT.lock().unwrap_or_else(|e| e.into_inner());
+        if !swept.get_or_insert_with(HashSet::new).insert(dir.to_path_buf()) {
+            return;
+        }
+    }
+    let Some(here) = host() else { return };
+    let Ok(entries) = std::fs::read_dir(if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    }) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let Some((host, pid)) = name.to_str().and_then(owner) else {
+            continue;
+        };
+        let is_file = entry.file_type().is_ok_and(|t| t.is_file());
+        if is_file && host == here && running(pid) == Some(false) {
+            // Another run may be removing it at the same moment: either way it is gone.
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
+}
+
+/// A new temporary file in `dir`: created exclusively (a name that exists, even as a link,
+/// is never opened: another random name is tried), readable as a file made by `File::create`
+/// would be, and listed for removal on an interrupt until [`forget`] is called.
+pub fn create_in(dir: &Path) -> std::io::Result<NamedTempFile> {
+    sweep_stale(dir);
+    let dir = if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    };
+    let prefix = own_prefix();
+    let mut builder = tempfile::Builder::new();
+    builder
+        .prefix(&prefix)
+        .suffix(TEMP_SUFFIX)
+        .rand_bytes(RANDOM_CHARS);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt as _;
+        // As `File::create`: the umask decides (tempfile's own default is owner-only).
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    // Held while the file is made, so that an interrupt either sees it listed or comes first.
+    let mut live = live();
+    let file = builder.tempfile_in(dir)?;
+    live.push(file.path().to_path_buf());
+    Ok(file)
+}
+
+/// Takes `path` off the list of files removed on an interrupt (it was renamed or removed).
+pub fn forget(path: &Path) {
+    live().retain(|p| p != path);
+}
+
+/// Makes SIGINT, SIGTERM and SIGHUP remove this process's temporary files before it exits
+/// with [`INTERRUPTED_EXIT`]. Finished outputs stay: each is whole.
+pub fn remove_on_interrupt() {
+    let installed = ctrlc::set_handler(|| {
+        // The list stays locked until the exit: no new temporary file is made after this.
+        let live = live();
+        for path in live.iter() {
+            let _ = std::fs::remove_file(path);
+        }
+        std::process::exit(INTERRUPTED_EXIT);
+    });
+    // Without the handler an interrupt leaves a temporary file, which a later run removes.
+    drop(installed);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_tell_their_owner_and_nothing_else_is_taken_for_ours() {
+        assert_eq!(
+            owner(".toonbend-farm-07.local-4242-AbCdEfGhIj.tmp"),
+            Some(("farm-07.local", 4242))
+        );
+        assert_eq!(owner(".toonbend-host-12-short.tmp"), None);
+        assert_eq!(owner(".toonbend--12-AbCdEfGhIj.tmp"), None);
+        assert_eq!(owner(".toonbend-host-x1-AbCdEfGhIj.tmp"), None);
+        assert_eq!(owner(".out.png.12-0.tmp"), None);
+        assert_eq!(owner("frame_0000.png"), None);
+    }
+
+    #[test]
+    fn a_temporary_name_is_short_and_ours() {
+        let dir = std::env::temp_dir();
+        let file = create_in(&dir).unwrap();
+        let name = file.path().file_name().unwrap().to_str().unwrap().to_string();
+        assert!(
+            name.len() <= TEMP_PREFIX.len() + HOST_CHARS + 12 + RANDOM_CHARS + 4,
+            "{name}"
+        );
+        let (_, pid) = owner(&name).unwrap();
+        assert_eq!(pid, std::process::id());
+        assert!(live().iter().any(|p| p == file.path()));
+        forget(file.path());
+        assert!(!live().iter().any(|p| p == file.path()));
+    }
+}
