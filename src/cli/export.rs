@@ -199,10 +199,11 @@ fn single_file(
 ) -> anyhow::Result<()> {
     let shown = path.display().to_string();
     let cannot_write = || format!("{shown}: cannot write");
-    // The file's fields with no frames; `frames` comes last, so its `[]}` closes the text.
+    // The file's fields with no frames; `frames` comes last, so the text ends `[]}`: the
+    // frames go between its brackets.
     let head = serde_json::to_string(&GeometryFile::new(renderer)).context("encoding JSON")?;
     let head = head
-        .strip_suffix("[]}")
+        .strip_suffix("]}")
         .context("encoding JSON: the geometry file does not end with its frames")?;
     let mut file = PendingFile::create(path, force)?;
     file.writer()
