@@ -121,7 +121,15 @@ impl PendingFile {
         let placed = if self.force {
             file.persist(&self.dest).map(drop)
         } else {
-            file.persist_noclobber(&self.dest).map(drop)
+            match file.persist_noclobber(&self.dest) {
+                // A file system with neither a no-replace rename nor hard links (FAT): the
+                // check just made and a plain rename are the best it allows.
+                Err(e) if no_hard_links(&e.error) => {
+                    check_output(&self.dest, false)?;
+                    e.file.persist(&self.dest).map(drop)
+                }
+                placed => placed.map(drop),
+            }
         };
         match placed {
             Ok(()) => Ok(()),
@@ -133,6 +141,12 @@ impl PendingFile {
             Err(e) => Err(anyhow::Error::new(e.error).context(format!("{shown}: cannot write"))),
         }
     }
+}
+
+/// Whether `e` says the file system cannot make hard links.
+fn no_hard_links(e: &std::io::Error) -> bool {
+    // EPERM and EOPNOTSUPP are what Linux file systems without links answer `link` with.
+    e.kind() == std::io::ErrorKind::Unsupported || matches!(e.raw_os_error(), Some(1 | 95))
 }
 
 impl Drop for PendingFile {
