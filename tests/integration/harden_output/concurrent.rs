@@ -182,22 +182,18 @@ fn interrupted_animation_leaves_no_temp_file() {
     }
 }
 
-/// This machine's name as temporary names carry it, if the system tells it.
+/// This machine's name as the binary puts it in a temporary name, caught while it writes;
+/// `None` where it does not know it (and so removes no stale file).
 fn host() -> Option<String> {
-    let name = std::fs::read_to_string("/proc/sys/kernel/hostname").ok()?;
-    let name: String = name
-        .trim()
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '.' {
-                c
-            } else {
-                '_'
-            }
-        })
-        .take(32)
-        .collect();
-    (!name.is_empty()).then_some(name)
+    let dir = scratch("harden-host");
+    let mut child = long_apng(&dir.join("walk.png"));
+    wait_until(&mut child, "a temporary file", || !temp_names(&dir).is_empty());
+    let name = temp_names(&dir)[0].clone();
+    signal(&child, "TERM");
+    finish(child);
+    let inner = name.strip_prefix(".toonbend-")?.strip_suffix(".tmp")?;
+    let (host, _pid) = inner.rsplit_once('-')?.0.rsplit_once('-')?;
+    (host != "unknown").then(|| host.to_string())
 }
 
 #[test]

@@ -3,6 +3,23 @@
 use super::*;
 use crate::support::scratch;
 
+/// A small `compare` writing a sheet and a GIF.
+fn compare<'a>(png: &'a Path, gif: &'a Path) -> Vec<&'a str> {
+    let (png, gif) = (s(png), s(gif));
+    vec![
+        "compare",
+        "builtin:walker",
+        "-o",
+        png,
+        "--gif",
+        gif,
+        "--count",
+        "2",
+        "--size",
+        "48x60",
+    ]
+}
+
 #[test]
 fn closed_stdout_does_not_panic() {
     let dir = scratch("harden-closed-stdout");
@@ -14,18 +31,7 @@ fn closed_stdout_does_not_panic() {
     );
     let bvh = bvh();
     let runs: Vec<Vec<&str>> = vec![
-        vec![
-            "compare",
-            "builtin:walker",
-            "-o",
-            s(&png),
-            "--gif",
-            s(&gif),
-            "--count",
-            "2",
-            "--size",
-            "48x60",
-        ],
+        compare(&png, &gif),
         vec![
             "sweep",
             "builtin:walker",
@@ -65,18 +71,7 @@ fn full_stdout_is_an_error_after_every_file() {
     let (png, gif) = (dir.join("c.png"), dir.join("c.gif"));
     // /dev/full is only written to, as any program's stdout may be; it is never a target.
     let o = Command::new(env!("CARGO_BIN_EXE_toonbend"))
-        .args([
-            "compare",
-            "builtin:walker",
-            "-o",
-            s(&png),
-            "--gif",
-            s(&gif),
-            "--count",
-            "2",
-            "--size",
-            "48x60",
-        ])
+        .args(compare(&png, &gif))
         .stdout(std::fs::OpenOptions::new().write(true).open(full).unwrap())
         .output()
         .unwrap();
