@@ -21,8 +21,6 @@ pub const TEMP_SUFFIX: &str = ".tmp";
 const RANDOM_CHARS: usize = 10;
 /// The longest host name kept in a temporary name.
 const HOST_CHARS: usize = 32;
-/// How the program exits when interrupted (128 + SIGINT, as shells report it).
-pub const INTERRUPTED_EXIT: i32 = 130;
 
 /// The temporary files of this process that exist now.
 static LIVE: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
@@ -144,20 +142,36 @@ pub fn forget(path: &Path) {
     live().retain(|p| p != path);
 }
 
-/// Makes SIGINT, SIGTERM and SIGHUP remove this process's temporary files before it exits
-/// with [`INTERRUPTED_EXIT`]. Finished outputs stay: each is whole.
+/// Makes SIGINT, SIGTERM and SIGHUP remove this process's temporary files, then end the
+/// process as the signal would have (a shell reports 130 for Ctrl-C). Finished outputs stay:
+/// each is whole.
+#[cfg(unix)]
 pub fn remove_on_interrupt() {
-    let installed = ctrlc::set_handler(|| {
-        // The list stays locked until the exit: no new temporary file is made after this.
-        let live = live();
-        for path in live.iter() {
-            let _ = std::fs::remove_file(path);
-        }
-        std::process::exit(INTERRUPTED_EXIT);
-    });
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
     // Without the handler an interrupt leaves a temporary file, which a later run removes.
-    drop(installed);
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+        return;
+    };
+    let spawned = std::thread::Builder::new()
+        .name("toonbend-signals".to_string())
+        .spawn(move || {
+            if let Some(signal) = signals.forever().next() {
+                // The list stays locked to the end: no new temporary file is made after this.
+                let live = live();
+                for path in live.iter() {
+                    let _ = std::fs::remove_file(path);
+                }
+                let _ = signal_hook::low_level::emulate_default_handler(signal);
+                // Only if the default action did not end the process.
+                std::process::exit(128 + signal);
+            }
+        });
+    drop(spawned);
 }
+
+/// Elsewhere an interrupt leaves temporary files, for a later run or the user to remove.
+#[cfg(not(unix))]
+pub fn remove_on_interrupt() {}
 
 #[cfg(test)]
 mod tests {

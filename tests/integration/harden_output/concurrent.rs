@@ -158,7 +158,8 @@ fn shards_of_a_shot_share_the_dir_lock() {
 
 #[test]
 fn interrupted_animation_leaves_no_temp_file() {
-    for sig in ["TERM", "INT"] {
+    use std::os::unix::process::ExitStatusExt as _;
+    for (sig, number) in [("TERM", 15), ("INT", 2)] {
         let dir = scratch(&format!("harden-interrupt-{sig}"));
         let (apng, gif) = (dir.join("walk.png"), dir.join("walk.gif"));
         let mut child = spawn(&[
@@ -176,8 +177,10 @@ fn interrupted_animation_leaves_no_temp_file() {
         ]);
         wait_until(&mut child, "two temporary files", || temp_names(&dir).len() == 2);
         signal(&child, sig);
-        let (code, err) = finish(child);
-        assert_eq!(code, Some(130), "SIG{sig}: {err}");
+        // Ended by the signal itself (as a shell needs to stop a script), after the clean-up:
+        // the default action alone would have left the two temporary files.
+        let status = child.wait().unwrap();
+        assert_eq!(status.signal(), Some(number), "SIG{sig}: {status}");
         assert!(names(&dir).is_empty(), "SIG{sig}: {:?}", names(&dir));
     }
 }
