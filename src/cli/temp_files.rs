@@ -148,8 +148,14 @@ pub fn forget(path: &Path) {
 #[cfg(unix)]
 pub fn remove_on_interrupt() {
     use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    // A signal the process was started ignoring stays ignored (`nohup`, a script's `&` job).
+    let ignored = ignored_signals();
+    let wanted: Vec<i32> = [SIGINT, SIGTERM, SIGHUP]
+        .into_iter()
+        .filter(|&s| ignored & (1 << (s - 1)) == 0)
+        .collect();
     // Without the handler an interrupt leaves a temporary file, which a later run removes.
-    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+    let Ok(mut signals) = signal_hook::iterator::Signals::new(wanted) else {
         return;
     };
     let spawned = std::thread::Builder::new()
@@ -167,6 +173,19 @@ pub fn remove_on_interrupt() {
             }
         });
     drop(spawned);
+}
+
+/// The signals this process ignores, as a mask (bit `n - 1` for signal `n`), from
+/// `/proc/self/status`; where it cannot be read, SIGHUP is taken as ignored (so `nohup` is
+/// never undone) and the others as not.
+#[cfg(unix)]
+fn ignored_signals() -> u64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("SigIgn:"))
+        .and_then(|mask| u64::from_str_radix(mask.trim(), 16).ok())
+        .unwrap_or(1 << (signal_hook::consts::SIGHUP - 1))
 }
 
 /// Elsewhere an interrupt leaves temporary files, for a later run or the user to remove.
@@ -188,6 +207,13 @@ mod tests {
         assert_eq!(owner(".toonbend-host-x1-AbCdEfGhIj.tmp"), None);
         assert_eq!(owner(".out.png.12-0.tmp"), None);
         assert_eq!(owner("frame_0000.png"), None);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn the_ignored_signals_are_read() {
+        // The test process does not ignore SIGTERM (it would be started so only on purpose).
+        assert_eq!(ignored_signals() & (1 << (signal_hook::consts::SIGTERM - 1)), 0);
     }
 
     #[test]

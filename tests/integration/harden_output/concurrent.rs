@@ -185,6 +185,22 @@ fn interrupted_animation_leaves_no_temp_file() {
     }
 }
 
+#[test]
+fn nohup_keeps_hangups_ignored() {
+    let dir = scratch("harden-nohup");
+    let script = format!(
+        "trap '' HUP; exec '{}' render builtin:walker --apng '{}' --size 256x256 --cycles 2 --quiet",
+        env!("CARGO_BIN_EXE_toonbend"),
+        dir.join("walk.png").display()
+    );
+    let mut child = Command::new("sh").args(["-c", &script]).spawn().expect("sh runs");
+    wait_until(&mut child, "a temporary file", || !temp_names(&dir).is_empty());
+    signal(&child, "HUP");
+    let status = child.wait().unwrap();
+    assert!(status.success(), "{status}");
+    assert!(dir.join("walk.png").is_file());
+}
+
 /// This machine's name as the binary puts it in a temporary name, caught while it writes;
 /// `None` where it does not know it (and so removes no stale file).
 fn host() -> Option<String> {
