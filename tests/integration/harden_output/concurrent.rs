@@ -48,11 +48,11 @@ fn no_clobber_is_held_at_the_final_rename() {
         "--size",
         "256x256",
         "--cycles",
-        "2",
+        "3",
         "--quiet",
     ]);
     wait_until(&mut child, "a temporary file", || !temp_names(&dir).is_empty());
-    // Another writer puts the file in place while the render works.
+    // Another writer puts the file in place while the render works (72 frames: seconds).
     std::fs::write(&apng, "THEIRS").unwrap();
     let (code, err) = finish(child);
     assert_eq!(code, Some(2), "{err}");
