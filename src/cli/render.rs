@@ -129,7 +129,6 @@ fn check_animations(a: &RenderArgs, rig: &Rig) -> anyhow::Result<()> {
     if let Some(path) = &a.gif {
         check_extension(path, "gif")?;
         check_output(path, a.force)?;
-        check_not_a_frame(path, a.out.as_deref())?;
         if rig.fps() > GIF_MAX_FPS {
             return Err(bad_input(format!(
                 "--gif: the rig plays at {} frames per second; a GIF plays at most {GIF_MAX_FPS}",
