@@ -123,7 +123,7 @@ fn rows(out: &mut dyn Write, rig: &toonbend::Rig, bends: &ClipBends, format: For
 
 /// The kind of the bend drawn (after smoothing and overrides), so that the column never
 /// contradicts `bend_deg`: a bend printed as 0.000 is none (still where the bone did not move).
-fn drawn_kind(c: &BoneFrame) -> BendKind {
+pub fn drawn_kind(c: &BoneFrame) -> BendKind {
     let printed = (c.bend.to_degrees() * 1000.0).round();
     if printed > 0.0 {
         BendKind::Convex

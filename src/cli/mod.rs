@@ -16,6 +16,7 @@ mod inspect;
 mod look;
 
 mod output;
+mod preview;
 mod render;
 
 use clap::{Parser, Subcommand};
@@ -70,6 +71,9 @@ enum Command {
     /// Export a clip's bent frames as SVG documents or JSON geometry (DIR/frame_0000.svg, ...),
     /// or as one Lottie animation (FILE.json, FILE.lottie).
     Export(export::ExportArgs),
+    /// Tune the bends live in a browser: a local page playing the clip straight and bent side
+    /// by side, a control for every look flag, each limb's bends plotted.
+    Preview(preview::PreviewArgs),
     /// Time the whole pipeline (sample, bend, deform, rasterize, PNG-encode into memory).
     Bench(bench::BenchArgs),
 }
@@ -94,5 +98,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Still(a) => render::still(&a),
         Command::Export(a) => export::export(&a),
         Command::Bench(a) => bench::bench(&a),
+        Command::Preview(a) => preview::preview(&a),
     }
 }

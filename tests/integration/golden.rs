@@ -14,9 +14,9 @@ use toonbend::{Rig, SolveOptions};
 use crate::support::{compare_images, root, straight_rgba};
 
 /// A channel may differ by this much before the pixel counts as different.
-const CHANNEL_THRESHOLD: u8 = 3;
+pub const CHANNEL_THRESHOLD: u8 = 3;
 /// Differing pixels allowed (of 9216): anti-aliasing may round differently on other CPUs.
-const MAX_DIFFERING: usize = 16;
+pub const MAX_DIFFERING: usize = 16;
 const SIZE: u32 = 96;
 
 const INK: &str = "#1d1a1f";

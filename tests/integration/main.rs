@@ -47,6 +47,10 @@ mod lottie;
 mod lottie_cli;
 mod no_pops;
 mod path_data;
+#[cfg(feature = "cli")]
+mod preview_api;
+#[cfg(feature = "cli")]
+mod preview_browser;
 mod properties;
 mod realtime;
 mod regressions;

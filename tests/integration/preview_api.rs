@@ -1,0 +1,419 @@
+//! `toonbend preview`'s server over real sockets: the settings read by the command line's own
+//! parser (its messages for bad values), the frames `still` draws, fixed routes only, bounded
+//! requests, loopback by default, and "Save to rig" that refuses without `--allow-write` or
+//! when the file changed, and never leaves a half-written rig, even killed mid-save.
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::Duration;
+
+use serde_json::{Value, json};
+
+use crate::support::{root, scratch, toonbend};
+
+/// A running `toonbend preview`, killed when dropped.
+pub struct Server {
+    child: Child,
+    /// Where it listens.
+    pub addr: SocketAddr,
+    /// `http://ADDR/`.
+    pub url: String,
+}
+
+impl Server {
+    /// Starts `toonbend preview RIG --port 0 ARGS` and reads the address it prints.
+    pub fn start(rig: &Path, args: &[&str]) -> Server {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_toonbend"))
+            .arg("preview")
+            .arg(rig)
+            .args(["--port", "0"])
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("the binary runs");
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        let url = line
+            .split_whitespace()
+            .find(|w| w.starts_with("http://"))
+            .unwrap_or_else(|| panic!("no address in {line:?}"))
+            .to_string();
+        let addr = url
+            .trim_start_matches("http://")
+            .trim_end_matches('/')
+            .parse()
+            .unwrap_or_else(|e| panic!("{url}: {e}"));
+        Server { child, addr, url }
+    }
+
+    /// Sends one raw request; returns the status and the body.
+    pub fn raw(&self, request: &[u8]) -> (u16, Vec<u8>) {
+        let mut s = TcpStream::connect(self.addr).unwrap();
+        s.set_read_timeout(Some(Duration::from_secs(60))).unwrap();
+        // A server may answer (413) before reading all of a large body, and close.
+        let _ = s.write_all(request);
+        let mut reply = Vec::new();
+        let _ = s.read_to_end(&mut reply);
+        let head_end = reply
+            .windows(4)
+            .position(|w| w == b"\r\n\r\n")
+            .unwrap_or_else(|| panic!("no reply: {:?}", String::from_utf8_lossy(&reply)));
+        let head = String::from_utf8_lossy(&reply[..head_end]).into_owned();
+        let status = head.split_whitespace().nth(1).unwrap().parse().unwrap();
+        (status, reply[head_end + 4..].to_vec())
+    }
+
+    /// `GET path`.
+    pub fn get(&self, path: &str) -> (u16, Vec<u8>) {
+        self.raw(format!("GET {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n", self.addr).as_bytes())
+    }
+
+    /// `POST path` with a JSON body.
+    pub fn post(&self, path: &str, body: &Value) -> (u16, Vec<u8>) {
+        let body = body.to_string();
+        self.raw(
+            format!(
+                "POST {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{body}",
+                self.addr,
+                body.len()
+            )
+            .as_bytes(),
+        )
+    }
+
+    /// A POST whose answer is JSON.
+    pub fn post_json(&self, path: &str, body: &Value) -> (u16, Value) {
+        let (status, bytes) = self.post(path, body);
+        (status, serde_json::from_slice(&bytes).unwrap())
+    }
+
+    /// Kills the server now (as a crash or a kill -9 would).
+    pub fn kill(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        self.kill();
+    }
+}
+
+/// A copy of the walker in a fresh directory.
+pub fn walker_copy(test: &str) -> (PathBuf, PathBuf) {
+    let dir = scratch(test);
+    let rig = dir.join("walker.json");
+    std::fs::copy(root().join("examples/walk_cycle/walker.json"), &rig).unwrap();
+    (dir, rig)
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+#[test]
+fn it_listens_on_loopback_and_serves_only_its_routes() {
+    let (_, rig) = walker_copy("preview-routes");
+    let s = Server::start(&rig, &[]);
+    assert!(s.addr.ip().is_loopback(), "{}", s.addr);
+    let (status, page) = s.get("/");
+    assert_eq!(status, 200);
+    assert!(text(&page).contains("<canvas id=\"bent\""));
+    assert_eq!(s.get("/page.js?v=1").0, 200);
+    for path in ["/walker.json", "/../walker.json", "/api/../../etc/passwd", "/page.js/x", "/api"] {
+        assert_eq!(s.get(path).0, 404, "{path}");
+    }
+    assert_eq!(s.get("/api/frame").0, 405);
+    let (status, state) = s.get("/api/state");
+    assert_eq!(status, 200);
+    let state: Value = serde_json::from_slice(&state).unwrap();
+    assert_eq!(state["first_clip"], "walk");
+    assert_eq!(state["clips"][0]["frames"], 28);
+    assert_eq!(state["allow_write"], false);
+    // A name that points here from elsewhere is not this server's.
+    let (status, _) = s.raw(b"GET /api/state HTTP/1.1\r\nHost: evil.example\r\nConnection: close\r\n\r\n");
+    assert_eq!(status, 403);
+}
+
+#[test]
+fn requests_are_bounded_and_posts_are_json() {
+    let (_, rig) = walker_copy("preview-limits");
+    let s = Server::start(&rig, &[]);
+    let big = json!({ "settings": {}, "pad": "x".repeat(70 * 1024) });
+    let (status, body) = s.post("/api/bends", &big);
+    assert_eq!(status, 413, "{}", text(&body));
+    // Bodies without a length are bounded as they are read.
+    let chunk = "x".repeat(8192);
+    let mut chunked = format!(
+        "POST /api/bends HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n",
+        s.addr
+    );
+    for _ in 0..10 {
+        chunked += &format!("{:x}\r\n{chunk}\r\n", chunk.len());
+    }
+    chunked += "0\r\n\r\n";
+    assert_eq!(s.raw(chunked.as_bytes()).0, 413);
+    let form = format!(
+        "POST /api/bends HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: text/plain\r\nContent-Length: 2\r\n\r\n{{}}",
+        s.addr
+    );
+    assert_eq!(s.raw(form.as_bytes()).0, 415);
+    let (status, v) = s.post_json("/api/bends", &json!([1, 2]));
+    assert_eq!((status, v["error"].as_str()), (400, Some("expected a JSON object")));
+    let (status, body) = s.raw(
+        format!(
+            "POST /api/bends HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: 5\r\n\r\n{{{{{{{{{{",
+            s.addr
+        )
+        .as_bytes(),
+    );
+    assert_eq!(status, 400, "{}", text(&body));
+    // The server is still there after all that.
+    assert_eq!(s.get("/api/state").0, 200);
+}
+
+/// What `toonbend still` says of `flags`, without its `error: `.
+fn still_error(flags: &[&str]) -> String {
+    let mut args = vec!["still", "builtin:walker", "--frame", "0", "-o", "/nonexistent/x.png"];
+    args.extend_from_slice(flags);
+    let o = toonbend(&args);
+    assert_eq!(o.status.code(), Some(2), "{flags:?}");
+    let err = text(&o.stderr);
+    err.lines().next().unwrap().trim_start_matches("error: ").to_string()
+}
+
+#[test]
+fn bad_settings_are_refused_with_the_command_lines_messages() {
+    let (_, rig) = walker_copy("preview-settings");
+    let s = Server::start(&rig, &[]);
+    for (settings, flags) in [
+        (json!({"b-max": "200"}), vec!["--b-max", "200"]),
+        (json!({"v-max": "-3"}), vec!["--v-max", "-3"]),
+        (json!({"hyper-blend": "91"}), vec!["--hyper-blend", "91"]),
+        (json!({"size": "0x9"}), vec!["--size", "0x9"]),
+    ] {
+        let (status, v) = s.post_json("/api/bends", &json!({ "settings": settings }));
+        assert_eq!(status, 400, "{settings}");
+        assert_eq!(v["error"].as_str().unwrap(), still_error(&flags), "{settings}");
+        let (status, _) = s.post_json("/api/frame", &json!({ "frame": 0, "settings": settings }));
+        assert_eq!(status, 400, "{settings}");
+    }
+    // clap's own message for a word it does not know, and for a number that is not one.
+    for (settings, flags) in [
+        (json!({"smoothing": "wobbly"}), vec!["--smoothing", "wobbly"]),
+        (json!({"b-max": "lots"}), vec!["--b-max", "lots"]),
+        (json!({"motion-space": "moon"}), vec!["--motion-space", "moon"]),
+    ] {
+        let (status, v) = s.post_json("/api/bends", &json!({ "settings": settings }));
+        assert_eq!(status, 400);
+        assert_eq!(v["error"].as_str().unwrap(), still_error(&flags), "{settings}");
+    }
+    let (status, v) = s.post_json("/api/bends", &json!({ "settings": {"curve": "table:/etc/hostname"} }));
+    assert_eq!(status, 400);
+    assert!(v["error"].as_str().unwrap().contains("cannot be named from the preview"));
+    let (status, v) = s.post_json("/api/frame", &json!({ "frame": 28, "settings": {} }));
+    assert_eq!((status, v["error"].as_str()), (400, Some("frame 28: the clip \"walk\" has frames 0 to 27")));
+    let (status, v) = s.post_json("/api/bends", &json!({ "clip": "moonwalk", "settings": {} }));
+    assert_eq!(status, 400, "{v}");
+}
+
+#[test]
+fn settings_give_the_frames_still_draws_and_the_bends_inspect_prints() {
+    let (dir, rig) = walker_copy("preview-frames");
+    let s = Server::start(&rig, &[]);
+    let (status, png) = s.post(
+        "/api/frame",
+        &json!({ "frame": 8, "view": "bent", "settings": {"b-max": "30", "sbend": true} }),
+    );
+    assert_eq!(status, 200);
+    let out = dir.join("still.png");
+    let o = toonbend(&[
+        "still",
+        rig.to_str().unwrap(),
+        "--frame",
+        "8",
+        "--b-max",
+        "30",
+        "--sbend",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let decode = |bytes: &[u8]| image::load_from_memory(bytes).unwrap().to_rgba8();
+    assert!(decode(&png) == decode(&std::fs::read(&out).unwrap()), "the preview's frame is not still's");
+    // The straight half is still's --straight.
+    let (_, straight) = s.post("/api/frame", &json!({ "frame": 8, "view": "straight", "settings": {"b-max": "30"} }));
+    let o = toonbend(&["still", rig.to_str().unwrap(), "--frame", "8", "--straight", "-o", out.to_str().unwrap(), "--force"]);
+    assert!(o.status.success());
+    assert!(decode(&straight) == decode(&std::fs::read(&out).unwrap()));
+
+    // The plot's numbers are inspect's.
+    let (status, bends) = s.post_json("/api/bends", &json!({ "clip": "run", "settings": {"b-max": "30"} }));
+    assert_eq!(status, 200);
+    let o = toonbend(&["inspect", rig.to_str().unwrap(), "--clip", "run", "--b-max", "30", "--format", "json"]);
+    let rows: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = rows.as_array().unwrap();
+    assert!(!rows.is_empty());
+    for row in rows {
+        let bone = bends["bones"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["bone"] == row["bone"])
+            .unwrap_or_else(|| panic!("{} not plotted", row["bone"]));
+        let f = &bone["frames"][row["frame"].as_u64().unwrap() as usize];
+        let (ours, theirs) = (f["bend_deg"].as_f64().unwrap(), row["bend_deg"].as_f64().unwrap());
+        assert!((ours - theirs).abs() < 0.002, "{row}: {ours}");
+        assert_eq!(f["kind"], row["kind"]);
+    }
+    assert_eq!(bends["flags"], "--b-max 30");
+    assert_eq!(bends["rig_fields"]["bend"], json!({"b_max_deg": 30.0}));
+    // Pops are where `inspect --summary` counts them.
+    let o = toonbend(&["inspect", rig.to_str().unwrap(), "--clip", "run", "--smoothing", "none", "--summary", "--format", "json"]);
+    let summary: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (_, raw) = s.post_json("/api/bends", &json!({ "clip": "run", "settings": {"smoothing": "none"} }));
+    let mut total = 0;
+    for row in summary.as_array().unwrap() {
+        let bone = raw["bones"].as_array().unwrap().iter().find(|b| b["bone"] == row["bone"]).unwrap();
+        assert_eq!(bone["pops"].as_array().unwrap().len() as u64, row["pops"].as_u64().unwrap(), "{row}");
+        total += row["pops"].as_u64().unwrap();
+    }
+    assert!(total > 0, "the unsmoothed run should pop somewhere for this to test anything");
+}
+
+fn save(s: &Server, settings: Value) -> (u16, Value) {
+    let (_, state) = s.get("/api/state");
+    let state: Value = serde_json::from_slice(&state).unwrap();
+    s.post_json("/api/save", &json!({ "settings": settings, "generation": state["generation"] }))
+}
+
+#[test]
+fn save_needs_allow_write_and_an_unchanged_file() {
+    let (_, rig) = walker_copy("preview-save");
+    let original = std::fs::read(&rig).unwrap();
+    {
+        let s = Server::start(&rig, &[]);
+        let (status, v) = save(&s, json!({"b-max": "30"}));
+        assert_eq!(status, 403, "{v}");
+        assert!(v["error"].as_str().unwrap().contains("--allow-write"));
+        assert_eq!(std::fs::read(&rig).unwrap(), original);
+    }
+    let s = Server::start(&rig, &["--allow-write"]);
+    let (status, v) = save(&s, json!({"b-max": "30", "smoothing": "paper", "sbend": true}));
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["not_saved"], json!(["--sbend"]));
+    let backup = rig.with_file_name("walker.json.bak");
+    assert_eq!(std::fs::read(&backup).unwrap(), original);
+    let saved: Value = serde_json::from_slice(&std::fs::read(&rig).unwrap()).unwrap();
+    assert_eq!(saved["bend"]["b_max_deg"], 30.0);
+    assert_eq!(saved["bend"]["smoothing"], "paper");
+    // Everything else as it was.
+    let mut before: Value = serde_json::from_slice(&original).unwrap();
+    before["bend"]["b_max_deg"] = json!(30.0);
+    before["bend"]["smoothing"] = json!("paper");
+    assert_eq!(saved, before);
+    let o = toonbend(&["validate", rig.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+
+    // The file changed on disk since it was loaded: refused, whatever the page says.
+    let (_, state) = s.get("/api/state");
+    let state: Value = serde_json::from_slice(&state).unwrap();
+    let edited = text(&std::fs::read(&rig).unwrap()).replace("\"walk\"", "\"stroll\"");
+    std::fs::write(&rig, &edited).unwrap();
+    let (status, v) = s.post_json(
+        "/api/save",
+        &json!({ "settings": {"b-max": "20"}, "generation": state["generation"] }),
+    );
+    assert_eq!(status, 409, "{v}");
+    assert_eq!(text(&std::fs::read(&rig).unwrap()), edited);
+    // Once reloaded, a save goes through again.
+    let mut clips = String::new();
+    for _ in 0..40 {
+        std::thread::sleep(Duration::from_millis(100));
+        let (_, state) = s.get("/api/state");
+        clips = text(&state);
+        if clips.contains("stroll") {
+            break;
+        }
+    }
+    assert!(clips.contains("stroll"), "the edit was not reloaded: {clips}");
+    let (status, v) = save(&s, json!({"b-max": "20"}));
+    assert_eq!(status, 200, "{v}");
+}
+
+#[test]
+fn a_broken_rig_file_is_reported_and_the_last_good_one_kept() {
+    let (_, rig) = walker_copy("preview-broken");
+    let s = Server::start(&rig, &["--allow-write"]);
+    std::fs::write(&rig, "{ \"format\": \"toonbend/1\",\n  \"bones\": [").unwrap();
+    let mut state = Value::Null;
+    for _ in 0..40 {
+        std::thread::sleep(Duration::from_millis(100));
+        state = serde_json::from_slice(&s.get("/api/state").1).unwrap();
+        if !state["error"].is_null() {
+            break;
+        }
+    }
+    let error = state["error"].as_str().expect("the error is reported");
+    // The loader's own message, as `validate` prints it.
+    let o = toonbend(&["validate", rig.to_str().unwrap()]);
+    let validate = text(&o.stderr);
+    assert_eq!(error, validate.lines().next().unwrap().trim_start_matches("error: "));
+    assert_eq!(state["generation"], 1, "the last good rig stays");
+    assert_eq!(state["clips"][0]["name"], "walk");
+    let (status, _) = s.post("/api/frame", &json!({ "frame": 3, "settings": {} }));
+    assert_eq!(status, 200);
+    // Nothing is saved over a file that does not load.
+    let (status, _) = save(&s, json!({"b-max": "30"}));
+    assert_eq!(status, 409);
+}
+
+#[test]
+fn killed_while_saving_it_leaves_a_whole_rig_and_a_whole_backup() {
+    let (_, rig) = walker_copy("preview-kill");
+    let backup = rig.with_file_name("walker.json.bak");
+    for delay_ms in [0u64, 3, 7, 15, 30] {
+        let mut s = Server::start(&rig, &["--allow-write"]);
+        let addr = s.addr;
+        // Saves one after another until the server dies.
+        let saver = std::thread::spawn(move || {
+            for i in 0..200 {
+                let body = json!({ "settings": {"b-max": (20 + i % 50).to_string()}, "generation": serde_json::Value::Null }).to_string();
+                let Ok(mut c) = TcpStream::connect(addr) else { return };
+                let state = format!("GET /api/state HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n");
+                let _ = c.write_all(state.as_bytes());
+                let mut reply = String::new();
+                let _ = c.read_to_string(&mut reply);
+                let generation = reply
+                    .split("\"generation\":")
+                    .nth(1)
+                    .and_then(|r| r.split([',', '}']).next())
+                    .and_then(|g| g.parse::<u64>().ok());
+                let body = body.replace("null", &generation.unwrap_or(0).to_string());
+                let Ok(mut c) = TcpStream::connect(addr) else { return };
+                let post = format!(
+                    "POST /api/save HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{body}",
+                    body.len()
+                );
+                let _ = c.write_all(post.as_bytes());
+                let _ = c.read_to_string(&mut String::new());
+            }
+        });
+        std::thread::sleep(Duration::from_millis(50 + delay_ms * 11));
+        s.kill();
+        let _ = saver.join();
+        for file in [&rig, &backup] {
+            let o = toonbend(&["validate", file.to_str().unwrap()]);
+            assert!(o.status.success(), "after a kill at {delay_ms}: {}", text(&o.stderr));
+        }
+    }
+    // Saves did happen, so the kills fell among them.
+    let saved: Value = serde_json::from_slice(&std::fs::read(&rig).unwrap()).unwrap();
+    assert!(saved["bend"]["b_max_deg"].as_f64().is_some_and(|b| (20.0..70.0).contains(&b)));
+}
