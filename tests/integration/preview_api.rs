@@ -65,7 +65,11 @@ impl Server {
             .unwrap_or_else(|| panic!("no reply: {:?}", String::from_utf8_lossy(&reply)));
         let head = String::from_utf8_lossy(&reply[..head_end]).into_owned();
         let status = head.split_whitespace().nth(1).unwrap().parse().unwrap();
-        (status, reply[head_end + 4..].to_vec())
+        let body = &reply[head_end + 4..];
+        let chunked = head
+            .to_ascii_lowercase()
+            .contains("transfer-encoding: chunked");
+        (status, if chunked { dechunk(body) } else { body.to_vec() })
     }
 
     /// `GET path`.
@@ -102,6 +106,20 @@ impl Server {
 impl Drop for Server {
     fn drop(&mut self) {
         self.kill();
+    }
+}
+
+/// A chunked body put together.
+fn dechunk(mut body: &[u8]) -> Vec<u8> {
+    let mut out = Vec::new();
+    loop {
+        let line_end = body.windows(2).position(|w| w == b"\r\n").expect("a chunk size line");
+        let size = usize::from_str_radix(std::str::from_utf8(&body[..line_end]).unwrap().trim(), 16).unwrap();
+        if size == 0 {
+            return out;
+        }
+        out.extend_from_slice(&body[line_end + 2..line_end + 2 + size]);
+        body = &body[line_end + 4 + size..];
     }
 }
 
