@@ -5,7 +5,7 @@
 // URL is the running preview, RIG_FILE the rig it watches (this script edits it, then breaks
 // it). Plays, scrubs to frame 8, moves b-max through several values ending at 30 (timing each
 // change until its bent frame is on the canvas), writes the bent canvas to OUT_DIR/bent_8.png
-// and the page to OUT_DIR/page.png (1280x800), checks the bend plot changed, that an edit of
+// and the page to OUT_DIR/page.png (1280x800; page-rig.png before any change), checks the bend plot changed, that an edit of
 // the rig file reloads the page and that a broken one shows the loader's error. Prints one
 // JSON line: {"latencies_ms": [...], "median_ms": N}. Exits 1 with the reason on a failure.
 // CHROMIUM names the browser (default /usr/bin/chromium).
@@ -62,6 +62,8 @@ try {
   await page.$eval("#scrub", (s) => { s.value = "8"; s.dispatchEvent(new Event("input", { bubbles: true })); });
   await page.waitForFunction(() => window.preview.shown.bent && window.preview.shown.bent.frame === 8 &&
     window.preview.shown.straight.frame === 8);
+  // The rig's own settings, for the README.
+  await page.screenshot({ path: join(out, "page-rig.png") });
   const plotsBefore = await page.$$eval("#plots canvas", (cs) => cs.map((c) => c.toDataURL()));
   if (plotsBefore.length === 0) fail("no bend plot");
 
