@@ -66,15 +66,19 @@ impl Server {
         let head = String::from_utf8_lossy(&reply[..head_end]).into_owned();
         let status = head.split_whitespace().nth(1).unwrap().parse().unwrap();
         let body = &reply[head_end + 4..];
-        let chunked = head
-            .to_ascii_lowercase()
-            .contains("transfer-encoding: chunked");
+        let chunked = head.to_ascii_lowercase().contains("transfer-encoding: chunked");
         (status, if chunked { dechunk(body) } else { body.to_vec() })
     }
 
     /// `GET path`.
     pub fn get(&self, path: &str) -> (u16, Vec<u8>) {
-        self.raw(format!("GET {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n", self.addr).as_bytes())
+        self.raw(
+            format!(
+                "GET {path} HTTP/1.1\r\nHost: {}\r\nConnection: close\r\n\r\n",
+                self.addr
+            )
+            .as_bytes(),
+        )
     }
 
     /// `POST path` with a JSON body.
@@ -113,7 +117,10 @@ impl Drop for Server {
 fn dechunk(mut body: &[u8]) -> Vec<u8> {
     let mut out = Vec::new();
     loop {
-        let line_end = body.windows(2).position(|w| w == b"\r\n").expect("a chunk size line");
+        let line_end = body
+            .windows(2)
+            .position(|w| w == b"\r\n")
+            .expect("a chunk size line");
         let size = usize::from_str_radix(std::str::from_utf8(&body[..line_end]).unwrap().trim(), 16).unwrap();
         if size == 0 {
             return out;
@@ -144,7 +151,13 @@ fn it_listens_on_loopback_and_serves_only_its_routes() {
     assert_eq!(status, 200);
     assert!(text(&page).contains("<canvas id=\"bent\""));
     assert_eq!(s.get("/page.js?v=1").0, 200);
-    for path in ["/walker.json", "/../walker.json", "/api/../../etc/passwd", "/page.js/x", "/api"] {
+    for path in [
+        "/walker.json",
+        "/../walker.json",
+        "/api/../../etc/passwd",
+        "/page.js/x",
+        "/api",
+    ] {
         assert_eq!(s.get(path).0, 404, "{path}");
     }
     assert_eq!(s.get("/api/frame").0, 405);
@@ -183,7 +196,10 @@ fn requests_are_bounded_and_posts_are_json() {
     );
     assert_eq!(s.raw(form.as_bytes()).0, 415);
     let (status, v) = s.post_json("/api/bends", &json!([1, 2]));
-    assert_eq!((status, v["error"].as_str()), (400, Some("expected a JSON object")));
+    assert_eq!(
+        (status, v["error"].as_str()),
+        (400, Some("expected a JSON object"))
+    );
     let (status, body) = s.raw(
         format!(
             "POST /api/bends HTTP/1.1\r\nHost: {}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: 5\r\n\r\n{{{{{{{{{{",
@@ -198,12 +214,23 @@ fn requests_are_bounded_and_posts_are_json() {
 
 /// What `toonbend still` says of `flags`, without its `error: `.
 fn still_error(flags: &[&str]) -> String {
-    let mut args = vec!["still", "builtin:walker", "--frame", "0", "-o", "/nonexistent/x.png"];
+    let mut args = vec![
+        "still",
+        "builtin:walker",
+        "--frame",
+        "0",
+        "-o",
+        "/nonexistent/x.png",
+    ];
     args.extend_from_slice(flags);
     let o = toonbend(&args);
     assert_eq!(o.status.code(), Some(2), "{flags:?}");
     let err = text(&o.stderr);
-    err.lines().next().unwrap().trim_start_matches("error: ").to_string()
+    err.lines()
+        .next()
+        .unwrap()
+        .trim_start_matches("error: ")
+        .to_string()
 }
 
 #[test]
@@ -232,11 +259,22 @@ fn bad_settings_are_refused_with_the_command_lines_messages() {
         assert_eq!(status, 400);
         assert_eq!(v["error"].as_str().unwrap(), still_error(&flags), "{settings}");
     }
-    let (status, v) = s.post_json("/api/bends", &json!({ "settings": {"curve": "table:/etc/hostname"} }));
+    let (status, v) = s.post_json(
+        "/api/bends",
+        &json!({ "settings": {"curve": "table:/etc/hostname"} }),
+    );
     assert_eq!(status, 400);
-    assert!(v["error"].as_str().unwrap().contains("cannot be named from the preview"));
+    assert!(
+        v["error"]
+            .as_str()
+            .unwrap()
+            .contains("cannot be named from the preview")
+    );
     let (status, v) = s.post_json("/api/frame", &json!({ "frame": 28, "settings": {} }));
-    assert_eq!((status, v["error"].as_str()), (400, Some("frame 28: the clip \"walk\" has frames 0 to 27")));
+    assert_eq!(
+        (status, v["error"].as_str()),
+        (400, Some("frame 28: the clip \"walk\" has frames 0 to 27"))
+    );
     let (status, v) = s.post_json("/api/bends", &json!({ "clip": "moonwalk", "settings": {} }));
     assert_eq!(status, 400, "{v}");
 }
@@ -264,17 +302,44 @@ fn settings_give_the_frames_still_draws_and_the_bends_inspect_prints() {
     ]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let decode = |bytes: &[u8]| image::load_from_memory(bytes).unwrap().to_rgba8();
-    assert!(decode(&png) == decode(&std::fs::read(&out).unwrap()), "the preview's frame is not still's");
+    assert!(
+        decode(&png) == decode(&std::fs::read(&out).unwrap()),
+        "the preview's frame is not still's"
+    );
     // The straight half is still's --straight.
-    let (_, straight) = s.post("/api/frame", &json!({ "frame": 8, "view": "straight", "settings": {"b-max": "30"} }));
-    let o = toonbend(&["still", rig.to_str().unwrap(), "--frame", "8", "--straight", "-o", out.to_str().unwrap(), "--force"]);
+    let (_, straight) = s.post(
+        "/api/frame",
+        &json!({ "frame": 8, "view": "straight", "settings": {"b-max": "30"} }),
+    );
+    let o = toonbend(&[
+        "still",
+        rig.to_str().unwrap(),
+        "--frame",
+        "8",
+        "--straight",
+        "-o",
+        out.to_str().unwrap(),
+        "--force",
+    ]);
     assert!(o.status.success());
     assert!(decode(&straight) == decode(&std::fs::read(&out).unwrap()));
 
     // The plot's numbers are inspect's.
-    let (status, bends) = s.post_json("/api/bends", &json!({ "clip": "run", "settings": {"b-max": "30"} }));
+    let (status, bends) = s.post_json(
+        "/api/bends",
+        &json!({ "clip": "run", "settings": {"b-max": "30"} }),
+    );
     assert_eq!(status, 200);
-    let o = toonbend(&["inspect", rig.to_str().unwrap(), "--clip", "run", "--b-max", "30", "--format", "json"]);
+    let o = toonbend(&[
+        "inspect",
+        rig.to_str().unwrap(),
+        "--clip",
+        "run",
+        "--b-max",
+        "30",
+        "--format",
+        "json",
+    ]);
     let rows: Value = serde_json::from_slice(&o.stdout).unwrap();
     let rows = rows.as_array().unwrap();
     assert!(!rows.is_empty());
@@ -293,22 +358,50 @@ fn settings_give_the_frames_still_draws_and_the_bends_inspect_prints() {
     assert_eq!(bends["flags"], "--b-max 30");
     assert_eq!(bends["rig_fields"]["bend"], json!({"b_max_deg": 30.0}));
     // Pops are where `inspect --summary` counts them.
-    let o = toonbend(&["inspect", rig.to_str().unwrap(), "--clip", "run", "--smoothing", "none", "--summary", "--format", "json"]);
+    let o = toonbend(&[
+        "inspect",
+        rig.to_str().unwrap(),
+        "--clip",
+        "run",
+        "--smoothing",
+        "none",
+        "--summary",
+        "--format",
+        "json",
+    ]);
     let summary: Value = serde_json::from_slice(&o.stdout).unwrap();
-    let (_, raw) = s.post_json("/api/bends", &json!({ "clip": "run", "settings": {"smoothing": "none"} }));
+    let (_, raw) = s.post_json(
+        "/api/bends",
+        &json!({ "clip": "run", "settings": {"smoothing": "none"} }),
+    );
     let mut total = 0;
     for row in summary.as_array().unwrap() {
-        let bone = raw["bones"].as_array().unwrap().iter().find(|b| b["bone"] == row["bone"]).unwrap();
-        assert_eq!(bone["pops"].as_array().unwrap().len() as u64, row["pops"].as_u64().unwrap(), "{row}");
+        let bone = raw["bones"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["bone"] == row["bone"])
+            .unwrap();
+        assert_eq!(
+            bone["pops"].as_array().unwrap().len() as u64,
+            row["pops"].as_u64().unwrap(),
+            "{row}"
+        );
         total += row["pops"].as_u64().unwrap();
     }
-    assert!(total > 0, "the unsmoothed run should pop somewhere for this to test anything");
+    assert!(
+        total > 0,
+        "the unsmoothed run should pop somewhere for this to test anything"
+    );
 }
 
 fn save(s: &Server, settings: Value) -> (u16, Value) {
     let (_, state) = s.get("/api/state");
     let state: Value = serde_json::from_slice(&state).unwrap();
-    s.post_json("/api/save", &json!({ "settings": settings, "generation": state["generation"] }))
+    s.post_json(
+        "/api/save",
+        &json!({ "settings": settings, "generation": state["generation"] }),
+    )
 }
 
 #[test]
@@ -382,7 +475,10 @@ fn a_broken_rig_file_is_reported_and_the_last_good_one_kept() {
     // The loader's own message, as `validate` prints it.
     let o = toonbend(&["validate", rig.to_str().unwrap()]);
     let validate = text(&o.stderr);
-    assert_eq!(error, validate.lines().next().unwrap().trim_start_matches("error: "));
+    assert_eq!(
+        error,
+        validate.lines().next().unwrap().trim_start_matches("error: ")
+    );
     assert_eq!(state["generation"], 1, "the last good rig stays");
     assert_eq!(state["clips"][0]["name"], "walk");
     let (status, _) = s.post("/api/frame", &json!({ "frame": 3, "settings": {} }));
@@ -403,7 +499,9 @@ fn killed_while_saving_it_leaves_a_whole_rig_and_a_whole_backup() {
         let saver = std::thread::spawn(move || {
             for i in 0..200 {
                 let body = json!({ "settings": {"b-max": (20 + i % 50).to_string()}, "generation": serde_json::Value::Null }).to_string();
-                let Ok(mut c) = TcpStream::connect(addr) else { return };
+                let Ok(mut c) = TcpStream::connect(addr) else {
+                    return;
+                };
                 let state = format!("GET /api/state HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n");
                 let _ = c.write_all(state.as_bytes());
                 let mut reply = String::new();
@@ -414,7 +512,9 @@ fn killed_while_saving_it_leaves_a_whole_rig_and_a_whole_backup() {
                     .and_then(|r| r.split([',', '}']).next())
                     .and_then(|g| g.parse::<u64>().ok());
                 let body = body.replace("null", &generation.unwrap_or(0).to_string());
-                let Ok(mut c) = TcpStream::connect(addr) else { return };
+                let Ok(mut c) = TcpStream::connect(addr) else {
+                    return;
+                };
                 let post = format!(
                     "POST /api/save HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{body}",
                     body.len()
@@ -428,10 +528,18 @@ fn killed_while_saving_it_leaves_a_whole_rig_and_a_whole_backup() {
         let _ = saver.join();
         for file in [&rig, &backup] {
             let o = toonbend(&["validate", file.to_str().unwrap()]);
-            assert!(o.status.success(), "after a kill at {delay_ms}: {}", text(&o.stderr));
+            assert!(
+                o.status.success(),
+                "after a kill at {delay_ms}: {}",
+                text(&o.stderr)
+            );
         }
     }
     // Saves did happen, so the kills fell among them.
     let saved: Value = serde_json::from_slice(&std::fs::read(&rig).unwrap()).unwrap();
-    assert!(saved["bend"]["b_max_deg"].as_f64().is_some_and(|b| (20.0..70.0).contains(&b)));
+    assert!(
+        saved["bend"]["b_max_deg"]
+            .as_f64()
+            .is_some_and(|b| (20.0..70.0).contains(&b))
+    );
 }

@@ -76,11 +76,19 @@ fn the_page_plays_tunes_reloads_and_shows_a_broken_rig() {
     });
     eprintln!(
         "preview: change to bent frame on the canvas (walk, 512x512, {} build): median {} ms over {}",
-        if cfg!(debug_assertions) { "debug" } else { "release" },
+        if cfg!(debug_assertions) {
+            "debug"
+        } else {
+            "release"
+        },
         report["median_ms"],
         report["latencies_ms"]
     );
-    let load = |p: &Path| image::open(p).unwrap_or_else(|e| panic!("{}: {e}", p.display())).to_rgba8();
+    let load = |p: &Path| {
+        image::open(p)
+            .unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+            .to_rgba8()
+    };
     if let Err(e) = compare_images(
         "preview_bent_8_b_max_30",
         &load(&expected),

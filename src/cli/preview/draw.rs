@@ -37,8 +37,12 @@ impl View {
 /// The clip of `rig` a request names.
 pub fn clip_of(rig: &Rig, name: Option<&str>) -> Result<ClipId, String> {
     match name {
-        Some(n) => rig.clip_id(n).ok_or_else(|| format!("clip: no clip \"{n}\" in the rig")),
-        None => rig.default_clip().ok_or_else(|| "the rig has no clips".to_string()),
+        Some(n) => rig
+            .clip_id(n)
+            .ok_or_else(|| format!("clip: no clip \"{n}\" in the rig")),
+        None => rig
+            .default_clip()
+            .ok_or_else(|| "the rig has no clips".to_string()),
     }
 }
 
@@ -99,12 +103,7 @@ pub fn frame_png(
 }
 
 /// The clip solved and framed as `still` frames it (`--straight` for the straight view).
-fn renderer_for<'r>(
-    rig: &'r Rig,
-    clip: ClipId,
-    view: View,
-    look: &Look,
-) -> Result<ClipRenderer<'r>, String> {
+fn renderer_for<'r>(rig: &'r Rig, clip: ClipId, view: View, look: &Look) -> Result<ClipRenderer<'r>, String> {
     let mut look = look.clone();
     look.options.straight = view == View::Straight;
     ClipRenderer::new(rig, clip, &look.options, &look.settings).map_err(|e| e.to_string())

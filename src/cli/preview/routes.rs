@@ -174,7 +174,10 @@ fn save(preview: &Preview, body: &Value) -> Reply {
         (Arc::clone(&l.bytes), l.generation, l.error.clone())
     };
     if let Some(e) = error {
-        return Reply::error(409, format!("the rig file on disk does not load, nothing was written: {e}"));
+        return Reply::error(
+            409,
+            format!("the rig file on disk does not load, nothing was written: {e}"),
+        );
     }
     if body.get("generation").and_then(Value::as_u64) != Some(generation) {
         return Reply::error(

@@ -50,7 +50,11 @@ pub fn with_bend_fields(text: &str, fields: &Map<String, Value>) -> Result<Strin
         None => {
             let open = text.find('{').expect("a JSON object starts with {");
             let rest = &text[open + 1..];
-            let comma = if rest.trim_start().starts_with('}') { "" } else { "," };
+            let comma = if rest.trim_start().starts_with('}') {
+                ""
+            } else {
+                ","
+            };
             format!("{}\"bend\": {new_bend}{comma}{rest}", &text[..=open])
         }
     })
@@ -146,7 +150,8 @@ fn value_end(b: &[u8], start: usize) -> Option<usize> {
 /// the page shows): the backup is written whole first, then the new file replaces the old
 /// by a rename. Returns the new rig and its bytes.
 pub fn save(path: &Path, loaded: &[u8], fields: &Map<String, Value>) -> Result<(Rig, Vec<u8>), Refused> {
-    let on_disk = input::read_file(path, "a toonbend/1 JSON file").map_err(|e| Refused::Conflict(format!("{e:#}")))?;
+    let on_disk =
+        input::read_file(path, "a toonbend/1 JSON file").map_err(|e| Refused::Conflict(format!("{e:#}")))?;
     if on_disk != loaded {
         return Err(Refused::Conflict(format!(
             "{}: the file changed on disk since the preview loaded it; nothing was written \
@@ -154,7 +159,8 @@ pub fn save(path: &Path, loaded: &[u8], fields: &Map<String, Value>) -> Result<(
             path.display()
         )));
     }
-    let text = std::str::from_utf8(loaded).map_err(|_| Refused::Bad(format!("{}: not UTF-8", path.display())))?;
+    let text =
+        std::str::from_utf8(loaded).map_err(|_| Refused::Bad(format!("{}: not UTF-8", path.display())))?;
     let new = with_bend_fields(text, fields).map_err(|e| Refused::Bad(format!("{}: {e}", path.display())))?;
     let rig = Rig::from_slice(new.as_bytes(), &input::limits())
         .map_err(|e| Refused::Bad(e.in_file(&path.display().to_string())))?;
@@ -189,15 +195,25 @@ mod tests {
     fn a_rig_without_bend_gets_one_and_keys_in_strings_are_not_taken_for_it() {
         let text = "{\"name\": \"\\\"bend\\\"\", \"bones\": []}";
         let out = with_bend_fields(text, &fields(json!({"v_max": 200.0}))).unwrap();
-        assert_eq!(out, "{\"bend\": {\"v_max\":200.0},\"name\": \"\\\"bend\\\"\", \"bones\": []}");
+        assert_eq!(
+            out,
+            "{\"bend\": {\"v_max\":200.0},\"name\": \"\\\"bend\\\"\", \"bones\": []}"
+        );
         let v: Value = serde_json::from_str(&out).unwrap();
         assert_eq!(v["bend"]["v_max"], 200.0);
-        assert_eq!(with_bend_fields("{}", &fields(json!({"v_max": 1.0}))).unwrap(), "{\"bend\": {\"v_max\":1.0}}");
+        assert_eq!(
+            with_bend_fields("{}", &fields(json!({"v_max": 1.0}))).unwrap(),
+            "{\"bend\": {\"v_max\":1.0}}"
+        );
     }
 
     #[test]
     fn a_bend_at_the_end_and_a_bad_bend_are_handled() {
-        let out = with_bend_fields("{\"a\": [1, {\"bend\": 2}], \"bend\": {}}", &fields(json!({"v_max": 9.0}))).unwrap();
+        let out = with_bend_fields(
+            "{\"a\": [1, {\"bend\": 2}], \"bend\": {}}",
+            &fields(json!({"v_max": 9.0})),
+        )
+        .unwrap();
         assert_eq!(out, "{\"a\": [1, {\"bend\": 2}], \"bend\": {\"v_max\":9.0}}");
         assert!(with_bend_fields("{\"bend\": 3}", &Map::new()).is_err());
         assert!(with_bend_fields("[1]", &Map::new()).is_err());
@@ -205,6 +221,9 @@ mod tests {
 
     #[test]
     fn the_backup_sits_beside_the_rig() {
-        assert_eq!(backup_path(Path::new("/a/walker.json")), Path::new("/a/walker.json.bak"));
+        assert_eq!(
+            backup_path(Path::new("/a/walker.json")),
+            Path::new("/a/walker.json.bak")
+        );
     }
 }

@@ -183,7 +183,11 @@ impl Settings {
 
     /// The flags as one shell line.
     pub fn command_line(&self) -> String {
-        self.flags.iter().map(|f| shell_quoted(f)).collect::<Vec<_>>().join(" ")
+        self.flags
+            .iter()
+            .map(|f| shell_quoted(f))
+            .collect::<Vec<_>>()
+            .join(" ")
     }
 }
 
@@ -206,8 +210,7 @@ fn takes_value(flags: &[String], i: usize) -> bool {
 /// A word for a POSIX shell: as it is when it is plain, else in single quotes.
 fn shell_quoted(s: &str) -> String {
     let plain = !s.is_empty()
-        && s
-            .chars()
+        && s.chars()
             .all(|c| c.is_ascii_alphanumeric() || "-_.,:=/+".contains(c));
     if plain {
         s.to_string()
@@ -255,9 +258,11 @@ pub fn parse(settings: Option<&Value>) -> Result<Settings, String> {
     if let Some(i) = flags.iter().position(|f| f == "--curve")
         && flags.get(i + 1).is_some_and(|v| v.starts_with("table:"))
     {
-        return Err("--curve: a table file cannot be named from the preview; use paper, sin2 or \
+        return Err(
+            "--curve: a table file cannot be named from the preview; use paper, sin2 or \
                     smoothstep (or --curve table:FILE on the command line)"
-            .into());
+                .into(),
+        );
     }
     let args = SettingsArgs::try_parse_from(&flags).map_err(|e| clap_message(&e))?;
     let look = args.look.check().map_err(|e| format!("{e:#}"))?;
@@ -273,7 +278,10 @@ pub fn parse(settings: Option<&Value>) -> Result<Settings, String> {
 /// clap's message without its `error: ` and usage lines: the line the terminal shows first.
 fn clap_message(e: &clap::Error) -> String {
     let text = e.render().to_string();
-    let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or("bad settings");
+    let first = text
+        .lines()
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or("bad settings");
     first.strip_prefix("error: ").unwrap_or(first).trim().to_string()
 }
 
@@ -329,8 +337,9 @@ mod tests {
 
     #[test]
     fn settings_become_the_flags_and_the_look_they_say() {
-        let s = of(json!({"b-max": "30", "sbend": true, "overlay": ["line-of-action"], "motion-space": "root"}))
-            .unwrap();
+        let s =
+            of(json!({"b-max": "30", "sbend": true, "overlay": ["line-of-action"], "motion-space": "root"}))
+                .unwrap();
         assert_eq!(
             s.command_line(),
             "--b-max 30 --motion-space root --overlay line-of-action --sbend"
@@ -356,7 +365,10 @@ mod tests {
         let e = of(json!({"b-max": "lots"})).unwrap_err();
         assert!(e.contains("invalid value 'lots' for '--b-max <DEG>'"), "{e}");
         let e = of(json!({"smoothing": "wobbly"})).unwrap_err();
-        assert!(e.contains("'--smoothing <SMOOTHING>'") && e.contains("wobbly"), "{e}");
+        assert!(
+            e.contains("'--smoothing <SMOOTHING>'") && e.contains("wobbly"),
+            "{e}"
+        );
         let e = of(json!({"size": "0x10"})).unwrap_err();
         assert!(e.contains("width must be at least 1 pixel"), "{e}");
         let e = of(json!({"size": "4096x4096"})).unwrap_err();
@@ -365,7 +377,10 @@ mod tests {
             of(json!({"fly": true})).unwrap_err(),
             "settings: unknown setting \"fly\""
         );
-        assert!(of(json!({"straight": true})).is_err(), "the straight half is not a setting");
+        assert!(
+            of(json!({"straight": true})).is_err(),
+            "the straight half is not a setting"
+        );
         assert!(of(json!([1])).is_err());
         assert!(of(json!({"overlay": [1]})).is_err());
     }
@@ -405,9 +420,22 @@ mod tests {
             assert!(flags.contains(&flag), "{flag} missing from {flags:?}");
         }
         assert!(!flags.contains(&"straight"));
-        let b_max = controls.as_array().unwrap().iter().find(|c| c["flag"] == "b-max").unwrap();
-        assert_eq!((b_max["kind"].as_str(), b_max["max"].as_f64()), (Some("range"), Some(180.0)));
-        let curve = controls.as_array().unwrap().iter().find(|c| c["flag"] == "curve").unwrap();
+        let b_max = controls
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["flag"] == "b-max")
+            .unwrap();
+        assert_eq!(
+            (b_max["kind"].as_str(), b_max["max"].as_f64()),
+            (Some("range"), Some(180.0))
+        );
+        let curve = controls
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["flag"] == "curve")
+            .unwrap();
         assert_eq!(curve["choices"], json!(["paper", "sin2", "smoothstep"]));
     }
 

@@ -104,7 +104,9 @@ impl Preview {
         if self.is_builtin() {
             return;
         }
-        let Some(now) = Stamp::of(&self.rig_path) else { return };
+        let Some(now) = Stamp::of(&self.rig_path) else {
+            return;
+        };
         if self.loaded().stamp == Some(now) {
             return;
         }
@@ -209,7 +211,10 @@ impl FrameCache {
 
     /// Whether a frame is drawn.
     pub fn has(&self, key: &str, frame: usize) -> bool {
-        self.lock().by_key.get(key).is_some_and(|f| f.contains_key(&frame))
+        self.lock()
+            .by_key
+            .get(key)
+            .is_some_and(|f| f.contains_key(&frame))
     }
 
     /// Keeps a frame.
