@@ -22,7 +22,13 @@ pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
     } else {
         input::read_file(path, "a toonbend/1 JSON file")?
     };
-    Rig::from_slice(&bytes, &input::limits()).map_err(|e| bad_input(e.in_file(&shown)))
+    rig_from_bytes(path, &bytes)
+}
+
+/// A rig from the bytes of the file at `path` (already read), with the errors of
+/// [`load_rig`].
+pub fn rig_from_bytes(path: &Path, bytes: &[u8]) -> anyhow::Result<Rig> {
+    Rig::from_slice(bytes, &input::limits()).map_err(|e| bad_input(e.in_file(&path.display().to_string())))
 }
 
 /// The clip named, or the rig's first.

@@ -15,7 +15,7 @@ use std::net::IpAddr;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use super::common::{choose_clip, load_rig};
+use super::common::choose_clip;
 use super::fault::bad_input;
 
 /// `toonbend preview RIG`.
@@ -43,10 +43,10 @@ pub struct PreviewArgs {
 }
 
 pub fn preview(a: &PreviewArgs) -> anyhow::Result<()> {
-    let rig = load_rig(&a.rig)?;
-    let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
-    let first_clip = rig.clip(clip).name().to_string();
-    let preview = state::Preview::new(&a.rig, rig, a.allow_write, first_clip)?;
+    let loaded = state::Preview::read(&a.rig)?;
+    let clip = choose_clip(&loaded.0, a.clip.as_deref(), &a.rig)?;
+    let first_clip = loaded.0.clip(clip).name().to_string();
+    let preview = state::Preview::new(&a.rig, loaded, a.allow_write, first_clip);
     if a.allow_write && preview.is_builtin() {
         return Err(bad_input("--allow-write: builtin:walker has no file to write"));
     }

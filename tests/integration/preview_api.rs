@@ -526,7 +526,8 @@ fn killed_while_saving_it_leaves_a_whole_rig_and_a_whole_backup() {
         std::thread::sleep(Duration::from_millis(50 + delay_ms * 11));
         s.kill();
         let _ = saver.join();
-        for file in [&rig, &backup] {
+        // The backup appears with the first save; the rig is always there.
+        for file in [&rig, &backup].into_iter().filter(|f| *f == &rig || f.exists()) {
             let o = toonbend(&["validate", file.to_str().unwrap()]);
             assert!(
                 o.status.success(),
@@ -536,10 +537,49 @@ fn killed_while_saving_it_leaves_a_whole_rig_and_a_whole_backup() {
         }
     }
     // Saves did happen, so the kills fell among them.
+    assert!(backup.exists());
     let saved: Value = serde_json::from_slice(&std::fs::read(&rig).unwrap()).unwrap();
     assert!(
         saved["bend"]["b_max_deg"]
             .as_f64()
             .is_some_and(|b| (20.0..70.0).contains(&b))
     );
+}
+
+#[test]
+fn another_host_is_warned_of_and_bad_arguments_refused_before_listening() {
+    let (_, rig) = walker_copy("preview-host");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_toonbend"))
+        .args([
+            "preview",
+            rig.to_str().unwrap(),
+            "--port",
+            "0",
+            "--host",
+            "0.0.0.0",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut warning = String::new();
+    BufReader::new(child.stderr.take().unwrap())
+        .read_line(&mut warning)
+        .unwrap();
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(
+        warning.starts_with("warning: listening on 0.0.0.0: other machines can reach the preview"),
+        "{warning}"
+    );
+    let o = toonbend(&["preview", rig.to_str().unwrap(), "--clip", "wlak", "--port", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("unknown clip \"wlak\" (did you mean \"walk\"?)"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = toonbend(&["preview", "builtin:walker", "--allow-write", "--port", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("builtin:walker has no file to write"));
 }

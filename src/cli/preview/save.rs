@@ -8,6 +8,7 @@ use serde_json::{Map, Value};
 
 use toonbend::Rig;
 
+use super::super::common::rig_from_bytes;
 use super::super::input;
 use super::super::output::atomic_write;
 
@@ -162,8 +163,7 @@ pub fn save(path: &Path, loaded: &[u8], fields: &Map<String, Value>) -> Result<(
     let text =
         std::str::from_utf8(loaded).map_err(|_| Refused::Bad(format!("{}: not UTF-8", path.display())))?;
     let new = with_bend_fields(text, fields).map_err(|e| Refused::Bad(format!("{}: {e}", path.display())))?;
-    let rig = Rig::from_slice(new.as_bytes(), &input::limits())
-        .map_err(|e| Refused::Bad(e.in_file(&path.display().to_string())))?;
+    let rig = rig_from_bytes(path, new.as_bytes()).map_err(|e| Refused::Bad(format!("{e:#}")))?;
     atomic_write(&backup_path(path), loaded).map_err(|e| Refused::Failed(format!("{e:#}")))?;
     atomic_write(path, new.as_bytes()).map_err(|e| Refused::Failed(format!("{e:#}")))?;
     Ok((rig, new.into_bytes()))

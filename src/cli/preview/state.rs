@@ -9,7 +9,7 @@ use std::time::{Duration, SystemTime};
 
 use toonbend::Rig;
 
-use super::super::common::{BUILTIN_WALKER, BUILTIN_WALKER_NAME, load_rig};
+use super::super::common::{BUILTIN_WALKER, BUILTIN_WALKER_NAME, rig_from_bytes};
 use super::super::input;
 
 /// How often the watcher looks at the rig file.
@@ -61,17 +61,14 @@ pub struct Preview {
 }
 
 impl Preview {
-    /// The state of a rig just loaded from `rig_path`.
-    pub fn new(rig_path: &Path, rig: Rig, allow_write: bool, first_clip: String) -> anyhow::Result<Preview> {
-        let (bytes, stamp) = if is_builtin(rig_path) {
-            (BUILTIN_WALKER.as_bytes().to_vec(), None)
-        } else {
-            (
-                input::read_file(rig_path, "a toonbend/1 JSON file")?,
-                Stamp::of(rig_path),
-            )
-        };
-        Ok(Preview {
+    /// The state of `rig`, loaded from `bytes`, read from `rig_path` when it had `stamp`.
+    pub fn new(
+        rig_path: &Path,
+        (rig, bytes, stamp): (Rig, Vec<u8>, Option<Stamp>),
+        allow_write: bool,
+        first_clip: String,
+    ) -> Preview {
+        Preview {
             rig_path: rig_path.to_path_buf(),
             allow_write,
             first_clip,
@@ -83,7 +80,19 @@ impl Preview {
                 stamp,
             }),
             frames: FrameCache::default(),
-        })
+        }
+    }
+
+    /// Reads the rig at `rig_path` (or the built-in walker) with its bytes and stamp, the
+    /// stamp taken first: a save after it is seen by the watcher.
+    pub fn read(rig_path: &Path) -> anyhow::Result<(Rig, Vec<u8>, Option<Stamp>)> {
+        if is_builtin(rig_path) {
+            let bytes = BUILTIN_WALKER.as_bytes().to_vec();
+            return Ok((rig_from_bytes(rig_path, &bytes)?, bytes, None));
+        }
+        let stamp = Stamp::of(rig_path);
+        let bytes = input::read_file(rig_path, "a toonbend/1 JSON file")?;
+        Ok((rig_from_bytes(rig_path, &bytes)?, bytes, stamp))
     }
 
     /// The rig on screen, locked.
@@ -115,12 +124,11 @@ impl Preview {
 
     fn reload(&self, stamp: Stamp) {
         let read = input::read_file(&self.rig_path, "a toonbend/1 JSON file");
-        let result = read.and_then(|bytes| load_rig(&self.rig_path).map(|rig| (rig, bytes)));
+        let result = read.and_then(|bytes| rig_from_bytes(&self.rig_path, &bytes).map(|rig| (rig, bytes)));
         let mut l = self.loaded();
+        // If the file changes again after this stamp, the next look sees a new one.
         l.stamp = Some(stamp);
         match result {
-            // The bytes are read twice; if the file changed in between, the next look sees a
-            // new stamp and reads it again.
             Ok((rig, bytes)) => {
                 l.rig = Arc::new(rig);
                 l.bytes = Arc::new(bytes);
