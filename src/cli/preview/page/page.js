@@ -89,7 +89,10 @@ function buildControls() {
     const value = document.createElement("span");
     value.className = "value";
     let input;
-    const initial = rigValue(c.flag) ?? c.default;
+    // What the user set, else what the rig says, else the flag's default.
+    const chosen = P.settings[c.flag];
+    const initial = (Array.isArray(chosen) || typeof chosen === "boolean" ? null : chosen) ?? rigValue(c.flag) ?? c.default;
+    row.classList.toggle("set", c.flag in P.settings);
     switch (c.kind) {
       case "range": {
         input = document.createElement("input");
@@ -103,6 +106,7 @@ function buildControls() {
       case "switch": {
         input = document.createElement("input");
         input.type = "checkbox";
+        input.checked = chosen === true;
         input.addEventListener("change", () => set(c.flag, input.checked));
         break;
       }
@@ -114,6 +118,7 @@ function buildControls() {
           const box = document.createElement("input");
           box.type = "checkbox";
           box.value = choice;
+          box.checked = Array.isArray(chosen) && chosen.includes(choice);
           box.addEventListener("change", () => {
             const on = [...input.querySelectorAll("input:checked")].map((b) => b.value);
             set(c.flag, on);
@@ -151,7 +156,8 @@ function buildControls() {
       default: {
         input = document.createElement("input");
         input.type = "text";
-        input.placeholder = initial ?? "";
+        input.placeholder = rigValue(c.flag) ?? c.default ?? "";
+        input.value = typeof chosen === "string" ? chosen : "";
         input.addEventListener("change", () => set(c.flag, input.value.trim()));
       }
     }
@@ -314,9 +320,11 @@ function buildPlots() {
 
 const PAD_L = 30;
 function plotScale(canvas) {
-  let peak = 10;
+  // A steady scale (90 degrees, or more if a bend goes beyond): a smaller b-max shows as
+  // smaller curves, not as a new axis.
+  let peak = 90;
   for (const b of P.bends.bones) for (const f of b.frames) if (f) peak = Math.max(peak, Math.abs(f.bend_deg));
-  peak = Math.ceil(peak / 10) * 10;
+  peak = Math.ceil(peak / 30) * 30;
   const n = Math.max(1, P.bends.frames - 1);
   const w = canvas.width - PAD_L - 6, h = canvas.height - 20;
   return {
@@ -411,7 +419,6 @@ function changed() {
 
 async function loadState() {
   const s = await (await api("/api/state")).json();
-  const first = P.state === null;
   P.state = s;
   P.generation = s.generation;
   $("rig-name").textContent = s.rig;
@@ -426,7 +433,8 @@ async function loadState() {
   $("save").disabled = !s.allow_write;
   $("save").title = s.allow_write ? "write these settings into the rig file (a backup first)" :
     "start the preview with --allow-write to save into the rig file";
-  if (first) buildControls();
+  // Built again on a reload: a slider not moved starts from the rig's new value.
+  buildControls();
   showError(s.error ? `The rig file does not load; the last good version stays on screen.\n${s.error}` : "");
 }
 
