@@ -113,6 +113,23 @@ impl Drop for Server {
     }
 }
 
+/// `toonbend still RIG --frame FRAME FLAGS -o OUT --force`, which must succeed.
+pub fn still(rig: &Path, frame: usize, flags: &[&str], out: &Path) {
+    let frame = frame.to_string();
+    let mut args = vec![
+        "still",
+        rig.to_str().unwrap(),
+        "--frame",
+        &frame,
+        "-o",
+        out.to_str().unwrap(),
+        "--force",
+    ];
+    args.extend_from_slice(flags);
+    let o = toonbend(&args);
+    assert!(o.status.success(), "{args:?}: {}", text(&o.stderr));
+}
+
 /// A chunked body put together.
 fn dechunk(mut body: &[u8]) -> Vec<u8> {
     let mut out = Vec::new();
@@ -289,18 +306,7 @@ fn settings_give_the_frames_still_draws_and_the_bends_inspect_prints() {
     );
     assert_eq!(status, 200);
     let out = dir.join("still.png");
-    let o = toonbend(&[
-        "still",
-        rig.to_str().unwrap(),
-        "--frame",
-        "8",
-        "--b-max",
-        "30",
-        "--sbend",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
+    still(&rig, 8, &["--b-max", "30", "--sbend"], &out);
     let decode = |bytes: &[u8]| image::load_from_memory(bytes).unwrap().to_rgba8();
     assert!(
         decode(&png) == decode(&std::fs::read(&out).unwrap()),
@@ -311,17 +317,7 @@ fn settings_give_the_frames_still_draws_and_the_bends_inspect_prints() {
         "/api/frame",
         &json!({ "frame": 8, "view": "straight", "settings": {"b-max": "30"} }),
     );
-    let o = toonbend(&[
-        "still",
-        rig.to_str().unwrap(),
-        "--frame",
-        "8",
-        "--straight",
-        "-o",
-        out.to_str().unwrap(),
-        "--force",
-    ]);
-    assert!(o.status.success());
+    still(&rig, 8, &["--straight"], &out);
     assert!(decode(&straight) == decode(&std::fs::read(&out).unwrap()));
 
     // The plot's numbers are inspect's.

@@ -13,8 +13,8 @@ use std::process::Command;
 use serde_json::Value;
 
 use crate::golden::{CHANNEL_THRESHOLD, MAX_DIFFERING};
-use crate::preview_api::{Server, walker_copy};
-use crate::support::{compare_images, root, toonbend};
+use crate::preview_api::{Server, still, walker_copy};
+use crate::support::{compare_images, root};
 
 /// Why the browser cannot run here, if it cannot.
 fn missing() -> Option<String> {
@@ -46,17 +46,7 @@ fn the_page_plays_tunes_reloads_and_shows_a_broken_rig() {
     let (dir, rig) = walker_copy("preview-browser");
     // Drawn before the page edits the rig.
     let expected = dir.join("still_8.png");
-    let o = toonbend(&[
-        "still",
-        rig.to_str().unwrap(),
-        "--frame",
-        "8",
-        "--b-max",
-        "30",
-        "-o",
-        expected.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    still(&rig, 8, &["--b-max", "30"], &expected);
     let server = Server::start(&rig, &[]);
     let o = Command::new("node")
         .arg(root().join("tests/players/preview_page.mjs"))

@@ -7,11 +7,10 @@
 // nothing is drawn. lottie-web is read from this directory's node_modules, never fetched.
 // CHROMIUM names the browser (default /usr/bin/chromium).
 
-import { mkdtempSync, mkdirSync, readFileSync, rmSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { mkdirSync, readFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
-import { chromium } from "playwright-core";
+import { launch } from "./chromium.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const [file, out, ...frames] = process.argv.slice(2);
@@ -22,22 +21,7 @@ if (!file || !out || frames.length === 0) {
 const data = JSON.parse(readFileSync(file, "utf8"));
 mkdirSync(out, { recursive: true });
 
-const profile = mkdtempSync(join(tmpdir(), "toonbend-chromium-"));
-// A fresh profile for every run (playwright-core takes it as launchPersistentContext's).
-const browser = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  headless: true,
-  args: [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-  ],
-  viewport: { width: data.w, height: data.h },
-  deviceScaleFactor: 1,
-});
+const { browser, close } = await launch({ width: data.w, height: data.h });
 try {
   const page = await browser.newPage();
   await page.setContent(
@@ -67,6 +51,5 @@ try {
     await stage.screenshot({ path: join(out, `frame_${f}.png`), omitBackground: true });
   }
 } finally {
-  await browser.close();
-  rmSync(profile, { recursive: true, force: true });
+  await close();
 }

@@ -10,10 +10,9 @@
 // JSON line: {"latencies_ms": [...], "median_ms": N}. Exits 1 with the reason on a failure.
 // CHROMIUM names the browser (default /usr/bin/chromium).
 
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
-import { chromium } from "playwright-core";
+import { launch } from "./chromium.mjs";
 
 const [url, rigFile, out] = process.argv.slice(2);
 if (!url || !rigFile || !out) {
@@ -25,21 +24,7 @@ function fail(why) {
   throw new Error(why);
 }
 
-const profile = mkdtempSync(join(tmpdir(), "toonbend-chromium-"));
-const browser = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-  headless: true,
-  args: [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-  ],
-  viewport: { width: 1280, height: 800 },
-  deviceScaleFactor: 1,
-});
+const { browser, close } = await launch({ width: 1280, height: 800 });
 const problems = [];
 try {
   const page = await browser.newPage();
@@ -135,6 +120,5 @@ try {
   if (problems.length) console.error(problems.join("\n"));
   process.exitCode = 1;
 } finally {
-  await browser.close();
-  rmSync(profile, { recursive: true, force: true });
+  await close();
 }
