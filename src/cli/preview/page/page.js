@@ -410,11 +410,11 @@ function showNumbers() {
 
 // ---- changes ---------------------------------------------------------------------------
 
-// A control moved: the current frame first, then the plot.
+// A control moved: the current frame first, then the plot (on two cores the solve for the
+// plot would otherwise hold up the frame).
 function changed() {
   P.changedAt = performance.now();
-  showFrame();
-  solve().catch(() => {});
+  showFrame().finally(() => solve().catch(() => {}));
 }
 
 async function loadState() {
