@@ -302,7 +302,7 @@ function buildPlots() {
     const div = document.createElement("div");
     div.className = "plot";
     const canvas = document.createElement("canvas");
-    canvas.width = 420; canvas.height = 92;
+    canvas.width = 420; canvas.height = 112;
     canvas.dataset.bones = limb.map((b) => b.bone).join(",");
     canvas.addEventListener("click", (ev) => {
       const r = canvas.getBoundingClientRect();
@@ -320,11 +320,11 @@ function buildPlots() {
 
 const PAD_L = 30;
 function plotScale(canvas) {
-  // A steady scale (90 degrees, or more if a bend goes beyond): a smaller b-max shows as
-  // smaller curves, not as a new axis.
-  let peak = 90;
+  // Scaled to the largest bend of the clip (every limb on the same scale), in steps of 15
+  // degrees: the shape reads at any b-max, the axis says how large.
+  let peak = 15;
   for (const b of P.bends.bones) for (const f of b.frames) if (f) peak = Math.max(peak, Math.abs(f.bend_deg));
-  peak = Math.ceil(peak / 30) * 30;
+  peak = Math.ceil(peak / 15) * 15;
   const n = Math.max(1, P.bends.frames - 1);
   const w = canvas.width - PAD_L - 6, h = canvas.height - 20;
   return {
