@@ -83,6 +83,8 @@ pub fn frame_png(
         let preview = Arc::clone(preview);
         let look = settings.look.clone();
         std::thread::spawn(move || {
+            // The page asks for the plot's numbers right after a new frame: they go first.
+            std::thread::sleep(std::time::Duration::from_millis(40));
             if let Ok(r) = renderer_for(&rig, clip, view, &look) {
                 // Onwards from the frame shown, as playing will ask for them.
                 for t in (frame + 1..frames).chain(0..frame) {

@@ -216,10 +216,12 @@ async function showFrame() {
   const frame = P.frame;
   $("scrub").value = frame;
   $("frame-label").textContent = `frame ${frame} / ${frameCount() - 1}`;
+  // The frames are asked for before the plots are drawn.
+  const drawn = Promise.all([draw("straight", frame), draw("bent", frame)]);
   drawPlots();
   showNumbers();
   try {
-    const [, bent] = await Promise.all([draw("straight", frame), draw("bent", frame)]);
+    const [, bent] = await drawn;
     if (bent && P.changedAt !== null) {
       P.latencies.push(performance.now() - P.changedAt);
       P.changedAt = null;
