@@ -2,6 +2,7 @@
 //! with a control for every look flag, each limb's bends plotted, the rig file watched, and
 //! (with `--allow-write`) the settings saved into it.
 
+mod controls;
 mod draw;
 mod page;
 mod routes;

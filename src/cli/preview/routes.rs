@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use serde_json::{Value, json};
 
+use super::controls;
 use super::draw::{self, View};
 use super::page;
 use super::save::{self, Refused};
@@ -63,7 +64,7 @@ pub fn handle(preview: &Arc<Preview>, method: Method, path: &str, body: &[u8]) -
         ("/", Get) | ("/index.html", Get) => Reply::asset("text/html; charset=utf-8", page::HTML),
         ("/page.js", Get) => Reply::asset("text/javascript; charset=utf-8", page::JS),
         ("/page.css", Get) => Reply::asset("text/css; charset=utf-8", page::CSS),
-        ("/api/controls", Get) => Reply::json(200, &json!({ "controls": settings::controls() })),
+        ("/api/controls", Get) => Reply::json(200, &json!({ "controls": controls::controls() })),
         ("/api/state", Get) => state(preview),
         ("/api/bends", Post) => with_body(body, |b| bends(preview, b)),
         ("/api/frame", Post) => with_body(body, |b| frame(preview, b)),
@@ -99,7 +100,7 @@ fn state(preview: &Preview) -> Reply {
             "fps": l.rig.fps(),
             "clips": clips,
             "first_clip": preview.first_clip,
-            "rig_values": settings::rig_values(&l.rig),
+            "rig_values": controls::rig_values(&l.rig),
             "allow_write": preview.allow_write && !preview.is_builtin(),
             "watching": !preview.is_builtin(),
         }),

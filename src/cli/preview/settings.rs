@@ -1,24 +1,19 @@
 //! The preview's settings: the look flags of the commands that draw, read by the CLI's own
-//! parser and checks (so a bad value gets the message `still` would give), and the table of
-//! controls the page builds itself from, made from the same flags.
+//! parser and checks, so that a bad value gets the message `still` would give.
 //!
 //! The page sends settings as `{"b-max": "30", "sbend": true, "overlay": ["line-of-action"]}`:
 //! each name a look flag without its dashes. They become an argument list and go through clap
-//! and [`LookArgs::check`]; so a new look flag is a new control without a change here (an
-//! entry in [`HINTS`] only if it wants a slider).
+//! and [`LookArgs::check`], so a new look flag is read here without a change.
 
-use clap::{ArgAction, CommandFactory, Parser};
+use clap::{CommandFactory, Parser};
 use serde_json::{Map, Value, json};
-
-use toonbend::Rig;
-use toonbend::words::Named;
 
 use super::super::look::{Look, LookArgs};
 
 /// The look flags alone, parsed as the drawing commands parse them.
 #[derive(Debug, Parser)]
 #[command(name = "toonbend preview", no_binary_name = true, disable_help_flag = true)]
-struct SettingsArgs {
+pub struct SettingsArgs {
     #[command(flatten)]
     look: LookArgs,
 }
@@ -28,125 +23,10 @@ struct SettingsArgs {
 pub const MAX_SIDE: u32 = 2048;
 
 /// Look flags the page does not offer: `straight` is the left half of the page.
-const HIDDEN: &[&str] = &["straight"];
-
-/// How a control is drawn, beyond what clap says of its flag.
-enum Hint {
-    /// A slider from `min` to `max`.
-    Range { min: f64, max: f64, step: f64 },
-    /// A word, with an optional parameter after a colon (`gaussian:2`).
-    WordAndParameter,
-    /// These words (clap does not know them: the flag is read by `FromStr`).
-    Words(fn() -> Vec<&'static str>),
-}
-
-/// The controls that need more than their flag.
-const HINTS: &[(&str, Hint)] = &[
-    (
-        "b-max",
-        Hint::Range {
-            min: 0.0,
-            max: 180.0,
-            step: 1.0,
-        },
-    ),
-    (
-        "v-max",
-        Hint::Range {
-            min: 10.0,
-            max: 2000.0,
-            step: 10.0,
-        },
-    ),
-    (
-        "hyper-blend",
-        Hint::Range {
-            min: 1.0,
-            max: 90.0,
-            step: 1.0,
-        },
-    ),
-    ("smoothing", Hint::WordAndParameter),
-    // `table:FILE` is not offered: no file named by a request is ever read.
-    ("curve", Hint::Words(named_curves)),
-];
-
-fn named_curves() -> Vec<&'static str> {
-    toonbend::Curve::NAMES
-        .iter()
-        .copied()
-        .filter(|&w| w != "table")
-        .collect()
-}
-
-/// The controls, one per look flag: what the page builds its panel from.
-pub fn controls() -> Value {
-    let command = SettingsArgs::command();
-    let mut out = Vec::new();
-    for arg in command.get_arguments() {
-        let Some(flag) = arg.get_long() else { continue };
-        if HIDDEN.contains(&flag) {
-            continue;
-        }
-        let help = arg.get_help().map(|h| h.to_string()).unwrap_or_default();
-        let choices: Vec<String> = arg
-            .get_possible_values()
-            .iter()
-            .filter(|p| !p.is_hide_set())
-            .map(|p| p.get_name().to_string())
-            .collect();
-        let default = arg
-            .get_default_values()
-            .first()
-            .map(|d| d.to_string_lossy().into_owned());
-        let mut c = json!({ "flag": flag, "help": help, "default": default });
-        let kind = match (arg.get_action(), HINTS.iter().find(|(f, _)| *f == flag)) {
-            (ArgAction::SetTrue, _) => "switch",
-            (ArgAction::Append, _) => {
-                c["choices"] = json!(choices);
-                "several"
-            }
-            (_, Some((_, Hint::Range { min, max, step }))) => {
-                c["min"] = json!(min);
-                c["max"] = json!(max);
-                c["step"] = json!(step);
-                "range"
-            }
-            (_, Some((_, Hint::WordAndParameter))) => {
-                c["choices"] = json!(choices);
-                "word-and-parameter"
-            }
-            (_, Some((_, Hint::Words(words)))) => {
-                c["choices"] = json!(words());
-                "choice"
-            }
-            _ if !choices.is_empty() => {
-                c["choices"] = json!(choices);
-                "choice"
-            }
-            _ => "text",
-        };
-        c["kind"] = json!(kind);
-        out.push(c);
-    }
-    Value::Array(out)
-}
-
-/// What the rig file says for the controls that have a rig-file field, in the words of the
-/// flags: where the sliders start.
-pub fn rig_values(rig: &Rig) -> Value {
-    let g = rig.global_bend();
-    json!({
-        "b-max": format!("{}", round(g.b_max.to_degrees())),
-        "v-max": format!("{}", round(g.v_max)),
-        "smoothing": g.smoothing.to_string(),
-        "motion-space": g.motion_space.to_string(),
-        "curve": g.curve.to_string(),
-    })
-}
+pub const HIDDEN: &[&str] = &["straight"];
 
 /// A number shown to three decimals at most (a degree read back from radians).
-fn round(v: f32) -> f64 {
+pub fn round(v: f32) -> f64 {
     (f64::from(v) * 1000.0).round() / 1000.0
 }
 
@@ -390,53 +270,6 @@ mod tests {
         let e = of(json!({"curve": "table:/etc/passwd"})).unwrap_err();
         assert!(e.starts_with("--curve: a table file cannot be named"), "{e}");
         assert!(of(json!({"curve": "sin2"})).is_ok());
-    }
-
-    #[test]
-    fn every_look_flag_is_a_control() {
-        let controls = controls();
-        let flags: Vec<&str> = controls
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|c| c["flag"].as_str().unwrap())
-            .collect();
-        for flag in [
-            "b-max",
-            "v-max",
-            "motion-space",
-            "causal",
-            "smoothing",
-            "curve",
-            "hyper-blend",
-            "sbend",
-            "bend-torso",
-            "end-art",
-            "overlay",
-            "motion-lines",
-            "size",
-            "framing",
-        ] {
-            assert!(flags.contains(&flag), "{flag} missing from {flags:?}");
-        }
-        assert!(!flags.contains(&"straight"));
-        let b_max = controls
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|c| c["flag"] == "b-max")
-            .unwrap();
-        assert_eq!(
-            (b_max["kind"].as_str(), b_max["max"].as_f64()),
-            (Some("range"), Some(180.0))
-        );
-        let curve = controls
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|c| c["flag"] == "curve")
-            .unwrap();
-        assert_eq!(curve["choices"], json!(["paper", "sin2", "smoothstep"]));
     }
 
     #[test]
