@@ -51,6 +51,8 @@ mod path_data;
 mod preview_api;
 #[cfg(feature = "cli")]
 mod preview_browser;
+#[cfg(feature = "cli")]
+mod preview_save;
 mod properties;
 mod realtime;
 mod regressions;

@@ -63,13 +63,14 @@ pub fn handle(preview: &Arc<Preview>, method: Method, path: &str, body: &[u8]) -
     match (path, method) {
         ("/", Get) | ("/index.html", Get) => Reply::asset("text/html; charset=utf-8", page::HTML),
         ("/page.js", Get) => Reply::asset("text/javascript; charset=utf-8", page::JS),
+        ("/plot.js", Get) => Reply::asset("text/javascript; charset=utf-8", page::PLOT_JS),
         ("/page.css", Get) => Reply::asset("text/css; charset=utf-8", page::CSS),
         ("/api/controls", Get) => Reply::json(200, &json!({ "controls": controls::controls() })),
         ("/api/state", Get) => state(preview),
         ("/api/bends", Post) => with_body(body, |b| bends(preview, b)),
         ("/api/frame", Post) => with_body(body, |b| frame(preview, b)),
         ("/api/save", Post) => with_body(body, |b| save(preview, b)),
-        ("/" | "/index.html" | "/page.js" | "/page.css" | "/api/controls" | "/api/state", _)
+        ("/" | "/index.html" | "/page.js" | "/plot.js" | "/page.css" | "/api/controls" | "/api/state", _)
         | ("/api/bends" | "/api/frame" | "/api/save", _) => Reply::error(405, "method not allowed"),
         _ => Reply::error(404, "not found"),
     }
