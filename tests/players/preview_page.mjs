@@ -4,7 +4,8 @@
 //
 // URL is the running preview, RIG_FILE the rig it watches (this script edits it, then breaks
 // it). Plays, scrubs to frame 8, moves b-max through several values ending at 30 (timing each
-// change until its bent frame is on the canvas), writes the bent canvas to OUT_DIR/bent_8.png
+// change until its bent frame is on the canvas), tries a bad --size and the clip chooser,
+// writes the bent canvas to OUT_DIR/bent_8.png
 // and the page to OUT_DIR/page.png (1280x800; page-rig.png before any change), checks the bend plot changed, that an edit of
 // the rig file reloads the page and that a broken one shows the loader's error. Prints one
 // JSON line: {"latencies_ms": [...], "median_ms": N}. Exits 1 with the reason on a failure.
@@ -80,6 +81,31 @@ try {
     fail(`Copy settings gave: ${copied}`);
   }
   await page.screenshot({ path: join(out, "page.png") });
+
+  // A bad value gets the command line's message, and the last good frame stays. The server
+  // answers it with 400, which Chromium logs as a failed load: those lines alone, and only
+  // here, are expected.
+  const before400 = problems.length;
+  await page.fill("#control-size", "0x9");
+  await page.dispatchEvent("#control-size", "change");
+  await page.waitForFunction(() => document.getElementById("status").textContent.includes("--size"));
+  const refused = await page.textContent("#status");
+  if (!refused.includes("width must be at least 1 pixel")) fail(`a bad --size says "${refused}"`);
+  const expected400 = "console error: Failed to load resource: the server responded with a status of 400 (Bad Request)";
+  const during = problems.splice(before400);
+  if (during.length === 0) fail("the bad --size was not sent to the server");
+  problems.push(...during.filter((p) => p !== expected400));
+  await page.fill("#control-size", "");
+  await page.dispatchEvent("#control-size", "change");
+  await page.waitForFunction(() => window.preview.changedAt === null && window.preview.shown.bent.key ===
+    JSON.stringify({ "b-max": "30" }));
+
+  // The clip chooser: the run has 16 frames.
+  await page.selectOption("#clip", "run");
+  await page.waitForFunction(() => window.preview.bends && window.preview.bends.clip === "run" &&
+    document.getElementById("scrub").max === "15");
+  await page.selectOption("#clip", "walk");
+  await page.waitForFunction(() => window.preview.bends && window.preview.bends.clip === "walk");
 
   // An edit of the rig file on disk reloads the page.
   const generation = await page.evaluate(() => window.preview.generation);
