@@ -91,14 +91,14 @@ try {
   await page.waitForFunction(() => document.getElementById("status").textContent.includes("--size"));
   const refused = await page.textContent("#status");
   if (!refused.includes("width must be at least 1 pixel")) fail(`a bad --size says "${refused}"`);
+  await page.fill("#control-size", "");
+  await page.dispatchEvent("#control-size", "change");
+  await page.waitForFunction(() => window.preview.changedAt === null && window.preview.shown.bent.key ===
+    JSON.stringify({ "b-max": "30" }) && window.preview.bendsKey === JSON.stringify({ "b-max": "30" }));
   const expected400 = "console error: Failed to load resource: the server responded with a status of 400 (Bad Request)";
   const during = problems.splice(before400);
   if (during.length === 0) fail("the bad --size was not sent to the server");
   problems.push(...during.filter((p) => p !== expected400));
-  await page.fill("#control-size", "");
-  await page.dispatchEvent("#control-size", "change");
-  await page.waitForFunction(() => window.preview.changedAt === null && window.preview.shown.bent.key ===
-    JSON.stringify({ "b-max": "30" }));
 
   // The clip chooser: the run has 16 frames.
   await page.selectOption("#clip", "run");
@@ -113,10 +113,8 @@ try {
   const edited = text.replace(/"v_max":\s*[0-9.]+/, '"v_max": 150');
   if (edited === text) fail("the rig has no bend.v_max to edit");
   writeFileSync(rigFile, edited);
-  await page.waitForFunction((g) => window.preview.generation > g && window.preview.reloads >= 1,
-    generation, { timeout: 10000 });
-  const reloaded = await page.textContent("#status");
-  if (!reloaded.includes("reloaded")) fail(`after the edit the status says "${reloaded}"`);
+  await page.waitForFunction((g) => window.preview.generation > g && window.preview.reloads >= 1 &&
+    document.getElementById("status").textContent.includes("reloaded"), generation, { timeout: 10000 });
 
   // A broken save shows the loader's error and keeps the view.
   const good = await page.evaluate(() => window.preview.generation);

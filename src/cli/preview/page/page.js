@@ -321,10 +321,10 @@ async function watch() {
     const s = await (await api("/api/state")).json();
     if (s.generation !== P.generation) {
       await loadState();
-      P.reloads += 1;
-      status(`reloaded ${s.rig}`);
       await solve().catch(() => {});
       await showFrame();
+      P.reloads += 1;
+      status(`reloaded ${s.rig}`);
     } else {
       showError(s.error ? `The rig file does not load; the last good version stays on screen.\n${s.error}` : "");
     }
