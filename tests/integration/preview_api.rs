@@ -168,7 +168,9 @@ fn it_listens_on_loopback_and_serves_only_its_routes() {
     let (status, page) = s.get("/");
     assert_eq!(status, 200);
     assert!(text(&page).contains("<canvas id=\"bent\""));
-    assert_eq!(s.get("/page.js?v=1").0, 200);
+    for asset in ["/page.js?v=1", "/plot.js", "/page.css"] {
+        assert_eq!(s.get(asset).0, 200, "{asset}");
+    }
     for path in [
         "/walker.json",
         "/../walker.json",
