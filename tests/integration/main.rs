@@ -49,6 +49,12 @@ mod lottie;
 mod lottie_cli;
 mod no_pops;
 mod path_data;
+#[cfg(feature = "cli")]
+mod preview_api;
+#[cfg(feature = "cli")]
+mod preview_browser;
+#[cfg(feature = "cli")]
+mod preview_save;
 mod properties;
 mod realtime;
 mod regressions;
