@@ -4,8 +4,9 @@
 //! specification's JSON schema.
 //!
 //! The players come from `.ci/run` (a venv with rlottie-python, lottie-specs and jsonschema,
-//! `npm ci` in `tests/players/`, Debian's chromium). `TOONBEND_PLAYERS=1` (CI) makes a
-//! missing player a failure; elsewhere a missing player is skipped with a loud message.
+//! `npm ci` in `tests/players/`, Debian's chromium). The players' test is `#[ignore]`d, so a
+//! plain `cargo test` counts it as skipped; `.ci/run` runs it with `--include-ignored`, and
+//! there a missing player is a failure.
 //! `TOONBEND_PYTHON` names the Python with the wheels (default `python3`).
 
 use std::path::{Path, PathBuf};
@@ -194,21 +195,11 @@ fn players() -> Players {
     }
 }
 
-/// Whether a player can run; when it cannot, fails under `TOONBEND_PLAYERS=1` and says so
-/// loudly otherwise.
-fn available(what: &str, status: &Result<(), String>) -> bool {
-    match status {
-        Ok(()) => true,
-        Err(why) if std::env::var("TOONBEND_PLAYERS").is_ok_and(|v| v == "1") => {
-            panic!("TOONBEND_PLAYERS=1 and {what} cannot run: missing {why}")
-        }
-        Err(why) => {
-            eprintln!(
-                "\n!!! SKIPPED: {what} is not installed here (missing {why}); .ci/run installs it and \
-                 sets TOONBEND_PLAYERS=1 !!!\n"
-            );
-            false
-        }
+/// Fails, saying what is missing, when a player cannot run: the test that calls this is
+/// ignored unless asked for, so asking for it means the players must be there.
+fn require(what: &str, status: &Result<(), String>) {
+    if let Err(why) = status {
+        panic!("{what} cannot run here: missing {why}; .ci/run installs it");
     }
 }
 
@@ -230,13 +221,11 @@ fn load(path: &Path) -> image::RgbaImage {
 
 /// Each player's frames of the walk, the run and the throw against `toonbend still`.
 #[test]
+#[ignore = "needs rlottie-python and lottie-web in Chromium; .ci/run installs them and runs it"]
 fn rlottie_and_lottie_web_play_the_frames_toonbend_draws() {
     let p = players();
-    let with_rlottie = available("rlottie (rlottie-python)", &p.python_ok);
-    let with_web = available("lottie-web in Chromium (playwright-core)", &p.node_ok);
-    if !with_rlottie && !with_web {
-        return;
-    }
+    require("rlottie (rlottie-python)", &p.python_ok);
+    require("lottie-web in Chromium (playwright-core)", &p.node_ok);
     let dir = scratch("lottie-players");
     let drivers = root().join("tests/players");
     let size = "512x512";
@@ -251,7 +240,7 @@ fn rlottie_and_lottie_web_play_the_frames_toonbend_draws() {
         files.push(file.clone());
         let frame_args: Vec<String> = frames.iter().map(ToString::to_string).collect();
         let mut players: Vec<(&str, PathBuf)> = Vec::new();
-        if with_rlottie {
+        {
             let out = dir.join(format!("{clip}-rlottie"));
             check(
                 Command::new(&p.python)
@@ -262,7 +251,7 @@ fn rlottie_and_lottie_web_play_the_frames_toonbend_draws() {
             );
             players.push(("rlottie", out));
         }
-        if with_web {
+        {
             let out = dir.join(format!("{clip}-lottie-web"));
             check(
                 Command::new("node")
@@ -304,14 +293,12 @@ fn rlottie_and_lottie_web_play_the_frames_toonbend_draws() {
             }
         }
     }
-    if with_rlottie {
-        let zipped = dir.join("walk.lottie");
-        export_lottie("walk", &zipped, &[]);
-        files.push(zipped);
-        check(
-            Command::new(&p.python)
-                .arg(drivers.join("validate_schema.py"))
-                .args(&files),
-        );
-    }
+    let zipped = dir.join("walk.lottie");
+    export_lottie("walk", &zipped, &[]);
+    files.push(zipped);
+    check(
+        Command::new(&p.python)
+            .arg(drivers.join("validate_schema.py"))
+            .args(&files),
+    );
 }

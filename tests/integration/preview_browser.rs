@@ -4,8 +4,9 @@
 //! a new bend plot; an edit of the rig file reloads the page and a broken one shows the
 //! loader's error. Prints the time from each change to its bent frame on the canvas.
 //!
-//! Needs node, `npm ci` in `tests/players/` and Debian's chromium; without them the test says
-//! SKIPPED loudly, and fails under `TOONBEND_PLAYERS=1` (CI).
+//! Needs node, `npm ci` in `tests/players/` and Debian's chromium, so it is `#[ignore]`d: a
+//! plain `cargo test` counts it as skipped, and `.ci/run` runs it with `--ignored`, where a
+//! missing program is a failure.
 
 use std::path::Path;
 use std::process::Command;
@@ -32,16 +33,10 @@ fn missing() -> Option<String> {
 }
 
 #[test]
+#[ignore = "needs Chromium and playwright-core; .ci/run installs them and runs it"]
 fn the_page_plays_tunes_reloads_and_shows_a_broken_rig() {
     if let Some(why) = missing() {
-        if std::env::var("TOONBEND_PLAYERS").is_ok_and(|v| v == "1") {
-            panic!("TOONBEND_PLAYERS=1 and the preview's browser test cannot run: missing {why}");
-        }
-        eprintln!(
-            "\n!!! SKIPPED: the preview's browser test (Chromium, playwright-core) cannot run here \
-             (missing {why}); .ci/run installs them and sets TOONBEND_PLAYERS=1 !!!\n"
-        );
-        return;
+        panic!("the preview's browser test cannot run here: missing {why}; .ci/run installs it");
     }
     let (dir, rig) = walker_copy("preview-browser");
     // Drawn before the page edits the rig.
