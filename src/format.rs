@@ -189,6 +189,85 @@ pub struct BoneBendFile {
     /// At that limit the bone and its parent bend as one. Absent: never hyperextends.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hinge_limit_deg: Option<f32>,
+    /// Draws the chain this bone starts (with its `child`) as one rubber hose. Absent: the
+    /// paper's arcs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hose: Option<HoseFile>,
+}
+
+/// A two-bone chain drawn as one rubber hose from its root joint to its end joint.
+#[derive(Debug, Deserialize, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct HoseFile {
+    /// The hose's length; absent: the sum of the two bones' lengths.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length: Option<f32>,
+    /// From 0 (the bones' straight segments with a round joint) to 1 (one arc). Default 1.
+    #[serde(default = "one_f32")]
+    pub roundness: f32,
+    /// From 0 (the straightening eased) to 1 (snaps straight as two-bone IK). Default 1.
+    #[serde(default = "one_f32")]
+    pub realism: f32,
+    /// Past its length: `"stretch"` (longer and thinner, the default) or `"clamp"`.
+    #[serde(default)]
+    pub overshoot: OvershootFile,
+    /// The bend side: `"hinge"` (the skeleton's middle joint, the default), `"auto"` (the
+    /// same, turned through straight over `flop_frames` when it changes) or keys of +1
+    /// (bulging left of the line from root to end) and -1.
+    #[serde(default)]
+    pub flop: FlopFile,
+    /// Frames an automatic flop takes from one side to the other. Default 4.
+    #[serde(default = "four_f32")]
+    pub flop_frames: f32,
+}
+
+/// What a hose does past its length.
+#[derive(Debug, Default, Deserialize, Serialize, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum OvershootFile {
+    /// Longer and thinner, keeping its area.
+    #[default]
+    Stretch,
+    /// Straight at its length.
+    Clamp,
+}
+
+/// How a hose chooses its bend side.
+#[derive(Debug, Deserialize, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(untagged)]
+pub enum FlopFile {
+    /// `"hinge"` or `"auto"`.
+    Word(FlopWordFile),
+    /// Keys of the side, +1 or -1 (values between pass through straight).
+    Keys(Vec<KeyFile<f32>>),
+}
+
+impl Default for FlopFile {
+    fn default() -> Self {
+        FlopFile::Word(FlopWordFile::Hinge)
+    }
+}
+
+/// A flop chosen by a word.
+#[derive(Debug, Deserialize, Serialize, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum FlopWordFile {
+    /// The skeleton's middle joint's side.
+    Hinge,
+    /// The same, turned through straight when it changes.
+    Auto,
+}
+
+fn one_f32() -> f32 {
+    1.0
+}
+
+fn four_f32() -> f32 {
+    4.0
 }
 
 fn is_zero(v: &f32) -> bool {

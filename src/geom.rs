@@ -16,7 +16,7 @@ mod tests;
 mod tube;
 
 pub use bez::{ARC_TOLERANCE, bez_path};
-pub use deform::{DeformedFrame, DeformedStroke, PreparedRig, StrokeStyle};
+pub use deform::{DeformedFrame, DeformedStroke, PreparedRig, StrokeStyle, area_keeping_width};
 pub use flatten::{ChainMap, FlatSink, flatten_mapped};
 pub use polyline::{Bounds, Polylines, distance_to_polyline, distance_to_segment};
 pub use speed_lines::{SpeedLine, SpeedLineSettings, speed_lines};

@@ -146,6 +146,7 @@ pub mod figure;
 pub mod format;
 #[cfg(feature = "render")]
 pub mod geom;
+pub mod hose;
 pub mod import;
 pub mod line_of_action;
 pub mod load;

@@ -85,6 +85,7 @@ pub struct Bone {
     pub(crate) rotation: f32,
     pub(crate) length: f32,
     pub(crate) bend: Option<BoneBend>,
+    pub(crate) hose: Option<Hose>,
     pub(crate) children: Vec<BoneId>,
 }
 
@@ -123,6 +124,82 @@ impl Bone {
     #[must_use]
     pub fn children(&self) -> &[BoneId] {
         &self.children
+    }
+    /// The rubber-hose settings of the two-bone chain this bone starts (its bend's child is
+    /// the chain's second bone), if the chain is drawn as a hose.
+    #[must_use]
+    pub fn hose(&self) -> Option<&Hose> {
+        self.hose.as_ref()
+    }
+}
+
+/// What a hose does when its joints are farther apart than its length.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Overshoot {
+    /// The hose gets longer and thinner, keeping its area.
+    #[default]
+    Stretch,
+    /// The hose stays straight at its length; the art at its end follows its end.
+    Clamp,
+}
+
+/// The shape settings of a rubber-hose chain (see [`crate::hose`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HoseSettings {
+    /// The hose's length; `None`: the sum of its bones' setup lengths.
+    pub length: Option<f32>,
+    /// 0: the bones' straight segments with a round joint; 1: one arc.
+    pub roundness: f32,
+    /// 1: the hose snaps straight as two-bone IK does; lower eases the last part of the
+    /// straightening.
+    pub realism: f32,
+    /// What the hose does past its length.
+    pub overshoot: Overshoot,
+}
+
+impl Default for HoseSettings {
+    fn default() -> Self {
+        HoseSettings {
+            length: None,
+            roundness: 1.0,
+            realism: 1.0,
+            overshoot: Overshoot::Stretch,
+        }
+    }
+}
+
+/// Which side a hose bends to.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub enum Flop {
+    /// The side of the skeleton's middle joint, on every frame.
+    #[default]
+    Hinge,
+    /// The side of the skeleton's middle joint, turned through straight over
+    /// [`Hose::flop_frames`] when it changes, instead of snapping.
+    Auto,
+    /// Keyed: +1 bulges to the left of the line from the root joint to the end joint, -1 to
+    /// the right; values between pass through straight (keys on the clip's frames).
+    Keyed(Timeline<f32>),
+}
+
+/// A two-bone chain drawn as a rubber hose.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hose {
+    /// Its shape.
+    pub settings: HoseSettings,
+    /// Its bend side.
+    pub flop: Flop,
+    /// Frames an automatic flop takes from one side to the other.
+    pub flop_frames: f32,
+}
+
+impl Default for Hose {
+    fn default() -> Self {
+        Hose {
+            settings: HoseSettings::default(),
+            flop: Flop::Hinge,
+            flop_frames: 4.0,
+        }
     }
 }
 

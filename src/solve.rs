@@ -6,6 +6,7 @@
 //! - `frame_rule`: the bends of one frame, shared with [`RealtimeBender`](crate::RealtimeBender);
 //! - `clip`: [`ClipBends::solve`], the whole clip (its smoothing is [`crate::smoothing`]'s);
 //! - `deform`: how each bone's art is carried ([`BoneDeform`]);
+//! - `hose`: rubber-hose chains laid over the arcs ([`HoseOptions`]);
 //! - `shape`: shapes beyond the paper's arcs ([`Shaping`]);
 //! - `stats`: how a bend behaves over a cycle ([`BendStats`]);
 //! - `steady`: the steady smoothing of a clip and of a game loop, which acts before the frame
@@ -14,6 +15,7 @@
 mod clip;
 mod deform;
 mod frame_rule;
+mod hose;
 mod options;
 mod shape;
 mod stats;
@@ -23,6 +25,9 @@ pub use clip::ClipBends;
 pub use deform::{BoneDeform, deformers_into};
 pub use frame_rule::{BoneFrame, PairBlend, hinge_is_hyperextended};
 pub(crate) use frame_rule::{FrameSolver, into_motion_space};
+pub use hose::{
+    FlopMode, HoseChain, HoseOptions, apply_hose, clip_sides, hinge_side, hose_chains, hose_end, next_side,
+};
 pub use options::{BendTuning, SolveOptions};
 pub use shape::{
     SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends, turn_end_art,

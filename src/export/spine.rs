@@ -211,6 +211,7 @@ fn straight_deformers(rig: &Rig, pose: &Pose) -> Vec<BoneDeform> {
                 arc: BoneArc::new(p.start, p.end, front, 0.0),
                 blend: None,
                 span: None,
+                hose: None,
             }
         })
         .collect()

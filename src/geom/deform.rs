@@ -154,11 +154,16 @@ impl PreparedRig {
             if s.kind != StrokeKind::Limb {
                 continue;
             }
-            let half = [0.5 * s.style.width[0], 0.5 * s.style.width[1]];
+            let stretch = chain.hose_stretch();
             let mut start = 0;
             for (run, closed) in o.centreline.runs() {
                 let arc = &out.arc[start..start + run.len()];
                 start += run.len();
+                let mut half = [0.5 * s.style.width[0], 0.5 * s.style.width[1]];
+                if stretch > 1.0 {
+                    let q = area_keeping_width(s.style.width, arc.last().copied().unwrap_or(0.0), stretch);
+                    half = half.map(|h| h * q);
+                }
                 if s.style.fill.is_some() {
                     tube_outline(run, arc, closed, half, tolerance, &mut out.tube, &mut o.body);
                 }
@@ -169,6 +174,24 @@ impl PreparedRig {
             }
         }
     }
+}
+
+/// The factor on a tube's widths that keeps its area, round caps included, when its
+/// centreline of local length `length` is drawn `stretch` times longer: with the mean width
+/// `m` and the caps' area `C = pi (w0^2 + w1^2) / 8`, the `q` with
+/// `stretch length m q + C q^2 = length m + C`.
+#[must_use]
+pub fn area_keeping_width(width: [f32; 2], length: f32, stretch: f32) -> f32 {
+    let m = 0.5 * (width[0] + width[1]);
+    let caps = std::f32::consts::PI * (width[0] * width[0] + width[1] * width[1]) / 8.0;
+    let body = length * m;
+    let q = if caps > 0.0 {
+        let b = stretch * body;
+        (-b + (b * b + 4.0 * caps * (body + caps)).sqrt()) / (2.0 * caps)
+    } else {
+        1.0 / stretch
+    };
+    if q.is_finite() && q > 0.0 { q.min(1.0) } else { 1.0 }
 }
 
 /// One frame of art: every stroke bent and flattened, in drawing order.

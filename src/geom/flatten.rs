@@ -45,7 +45,7 @@ impl<'a> ChainMap<'a> {
         let straight = |arc: &crate::bend::BoneArc| arc.bend() == 0.0;
         let rigid = bones.iter().all(|b| {
             let d = &deformers[b.index()];
-            straight(&d.arc) && d.blend.is_none_or(|(pair, _)| straight(&pair))
+            d.hose.is_none() && straight(&d.arc) && d.blend.is_none_or(|(pair, _)| straight(&pair))
         });
         ChainMap {
             deformers,
@@ -75,6 +75,16 @@ impl<'a> ChainMap<'a> {
         self.map_in(self.piece_of(p.x), p)
     }
 
+    /// How much thinner the chain's art is drawn: 1, or below it for a hose stretched past
+    /// its length (its stretch factor, see [`HoseCurve::width_scale`](crate::hose::HoseCurve::width_scale)).
+    #[must_use]
+    pub fn hose_stretch(&self) -> f32 {
+        self.bones
+            .iter()
+            .find_map(|b| self.deformers[b.index()].hose)
+            .map_or(1.0, |h| h.curve.scale().max(1.0))
+    }
+
     /// Chain-bone boundaries strictly between `a` and `b`.
     fn boundaries_between(&self, a: f32, b: f32) -> impl Iterator<Item = f32> + '_ {
         let (lo, hi) = if a < b { (a, b) } else { (b, a) };
@@ -95,7 +105,12 @@ impl<'a> ChainMap<'a> {
             let d = &self.deformers[b.index()];
             let half = 0.5 * d.arc.bend().abs();
             let l = d.arc.length();
-            let along = if let Some(span) = &d.span {
+            let along = if let Some(h) = &d.hose {
+                // Along the hose `rate * scale` per setup unit, times `1 + |v| kappa` across
+                // it; a corner bends nothing between its points.
+                let c = &h.curve;
+                h.rate * c.scale() * (1.0 + max_abs_y * c.width_scale() * c.max_curvature())
+            } else if let Some(span) = &d.span {
                 span.stretch(max_abs_y)
             } else if l > 0.0 && half > 0.0 {
                 (1.0 + 2.0 * max_abs_y * half.sin() / l) / crate::bend::sinc(half)

@@ -85,6 +85,7 @@ impl LimbPair {
             b_max_deg: None,
             v_max: None,
             hinge_limit_deg: hinge.then_some(HINGE_LIMIT_DEG),
+            hose: None,
         }
     }
 }

@@ -133,7 +133,7 @@ fn curve_fault(c: [f32; 4]) -> Option<String> {
     None
 }
 
-fn keys<T, U>(
+pub(super) fn keys<T, U>(
     issues: &mut Issues,
     at: &str,
     file: &[KeyFile<T>],

@@ -168,6 +168,12 @@ pub enum Problem {
         /// The bone.
         bone: String,
     },
+    /// A hose on a bone whose chain has no second bone that bends.
+    #[error("a hose on \"{bone}\" needs a two-bone chain: a bend child that bends, as \"child\" names it")]
+    HoseWithoutChain {
+        /// The bone.
+        bone: String,
+    },
     /// A stroke's chain is broken.
     #[error("stroke bones must form a chain: \"{child}\" is not a child of \"{parent}\"")]
     BrokenChain {

@@ -143,6 +143,16 @@ const TYPE_WORDS: &[(&str, &str)] = &[
         "struct StrokeFile",
         "a stroke object {\"name\", \"bones\", \"kind\", \"path\"}",
     ),
+    (
+        "struct HoseFile",
+        "a hose object {\"roundness\": ..., \"flop\": ...}",
+    ),
+    ("enum OvershootFile", "\"stretch\" or \"clamp\""),
+    (
+        "enum FlopFile",
+        "\"hinge\", \"auto\" or a list of keys {\"frame\": F, \"value\": 1 or -1}",
+    ),
+    ("enum FlopWordFile", "\"hinge\" or \"auto\""),
     ("struct ClipFile", "a clip object {\"frames\": N, ...}"),
     (
         "struct BoneTimelinesFile",

@@ -9,6 +9,7 @@ use crate::smoothing::Smoothing;
 use super::deform::{BoneDeform, deformers_into};
 use super::frame_rule::BoneFrame;
 use super::frame_rule::{FrameSolver, into_motion_space};
+use super::hose::{HoseChain, clip_sides, hose_chains};
 use super::options::SolveOptions;
 use super::shape::Shaping;
 use super::steady;
@@ -22,6 +23,9 @@ pub struct ClipBends {
     column: Vec<Option<usize>>,
     data: Vec<BoneFrame>,
     shaping: Shaping,
+    /// The rubber hoses drawn, and each one's side on every frame (frames x hoses).
+    hoses: Vec<HoseChain>,
+    sides: Vec<f32>,
 }
 
 impl ClipBends {
@@ -96,6 +100,8 @@ impl ClipBends {
                 cell.bend.clamp(-bend::MAX_BEND, bend::MAX_BEND)
             };
         }
+        let hoses = hose_chains(rig, &options.hose);
+        let sides = clip_sides(rig, clip, &hoses);
         ClipBends {
             clip,
             frames,
@@ -103,6 +109,8 @@ impl ClipBends {
             column: solver.column().to_vec(),
             data,
             shaping: Shaping::of(options),
+            hoses,
+            sides,
         }
     }
 
@@ -161,7 +169,31 @@ impl ClipBends {
     pub fn deformers_into(&self, rig: &Rig, pose: &Pose, frame: usize, out: &mut Vec<BoneDeform>) {
         let cell = |b| self.get(frame, b).copied();
         deformers_into(rig, pose, cell, out);
-        self.shaping.apply(rig, pose, cell, out);
+        let n = self.hoses.len();
+        let hoses = self.hoses.iter().enumerate().map(|(k, h)| {
+            let side = self
+                .sides
+                .get(frame.min(self.frames.saturating_sub(1)) * n + k)
+                .copied();
+            (h, side.unwrap_or(1.0))
+        });
+        self.shaping.apply_with_hoses(rig, pose, cell, hoses, out);
+    }
+
+    /// The rubber hoses drawn (see [`HoseOptions`](super::HoseOptions)).
+    #[must_use]
+    pub fn hoses(&self) -> &[HoseChain] {
+        &self.hoses
+    }
+
+    /// Hose `k`'s side on `frame` (+1 bulging left of the line from its root joint to its end
+    /// joint, -1 right, between: passing through straight); 1 out of range.
+    #[must_use]
+    pub fn hose_side(&self, frame: usize, k: usize) -> f32 {
+        if frame >= self.frames || k >= self.hoses.len() {
+            return 1.0;
+        }
+        self.sides[frame * self.hoses.len() + k]
     }
 }
 

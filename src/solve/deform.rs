@@ -5,6 +5,7 @@ use glam::Vec2;
 
 use crate::anim::{BonePose, Pose};
 use crate::bend::{self, ArcFrame, BoneArc};
+use crate::hose::HoseSpan;
 use crate::rig2d::{BoneId, Rig};
 use crate::sbend::CurveSpan;
 
@@ -30,6 +31,7 @@ pub fn deformers_into(
             arc: BoneArc::new(bp.start, bp.end, front, here.map_or(0.0, |c| c.bend)),
             blend: None,
             span: None,
+            hose: None,
         });
     }
     // A hyperextended pair is carried on one arc from the parent's start to the child's end,
@@ -79,6 +81,9 @@ pub struct BoneDeform {
     /// With S-bends ([`SolveOptions::sbend`](super::SolveOptions::sbend)): the curve the art follows instead of `arc`,
     /// through the same joints; `arc` still gives the chord that local points are read off.
     pub span: Option<CurveSpan>,
+    /// With a rubber hose ([`SolveOptions::hose`](super::SolveOptions::hose)): this bone's
+    /// share of its chain's hose, which the art follows instead of everything above.
+    pub hose: Option<HoseSpan>,
 }
 
 impl BoneDeform {
@@ -91,6 +96,9 @@ impl BoneDeform {
     /// As [`BoneDeform::map`], with the arc's tangent and normal at the point.
     #[must_use]
     pub fn map_frame(&self, local: Vec2) -> ArcFrame {
+        if let Some(hose) = &self.hose {
+            return hose.frame(local);
+        }
         let straight = self.pose.to_world(local);
         let own = match &self.span {
             None => self.arc.frame_of_world(straight),
@@ -121,6 +129,9 @@ impl BoneDeform {
     /// bone's direction as its mapping carries any (see [`BoneArc::carry`]).
     #[must_use]
     pub fn direction(&self, local: Vec2) -> Vec2 {
+        if let Some(hose) = &self.hose {
+            return hose.direction(local);
+        }
         let straight = self.pose.to_world(local);
         let axis = self.pose.axis();
         let along = |arc: &BoneArc| arc.carry(straight, axis);

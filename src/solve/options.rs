@@ -6,6 +6,8 @@ use crate::bend::{BendParams, Curve};
 use crate::rig2d::{BoneBend, MotionSpace, Rig};
 use crate::smoothing::Smoothing;
 
+use super::hose::HoseOptions;
+
 /// Replacements for the rig's bend settings, the same for a clip's solve
 /// ([`SolveOptions::tuning`]) and for the real-time bender
 /// ([`RealtimeOptions::tuning`](crate::RealtimeOptions::tuning)). `Default` keeps the rig's.
@@ -81,6 +83,9 @@ pub struct SolveOptions {
     /// that a wrist or an ankle has no corner at a large bend. `false`: the art is carried
     /// rigidly by its bone, as in the paper.
     pub follow_ends: bool,
+    /// Rubber hoses: the rig's hose settings replaced, or every limb chain made a hose
+    /// (see [`HoseOptions`]). `Default`: the rig's hoses (none for most rigs).
+    pub hose: HoseOptions,
 }
 
 impl Default for SolveOptions {
@@ -93,6 +98,7 @@ impl Default for SolveOptions {
             sbend: false,
             bend_torso: false,
             follow_ends: true,
+            hose: HoseOptions::default(),
         }
     }
 }

@@ -14,6 +14,7 @@ use crate::sbend::bone_span;
 
 use super::deform::BoneDeform;
 use super::frame_rule::BoneFrame;
+use super::hose::{HoseChain, apply_hose};
 use super::options::SolveOptions;
 
 /// Which shapes beyond the paper's arcs a frame's deformers get. `Default`: none.
@@ -52,11 +53,27 @@ impl Shaping {
         cell: impl Fn(BoneId) -> Option<BoneFrame>,
         out: &mut [BoneDeform],
     ) {
+        self.apply_with_hoses(rig, pose, cell, std::iter::empty(), out);
+    }
+
+    /// As [`Shaping::apply`], with rubber `hoses` (each with its side on this frame) laid
+    /// over the limbs' curves before the end art is turned.
+    pub fn apply_with_hoses<'h>(
+        &self,
+        rig: &Rig,
+        pose: &Pose,
+        cell: impl Fn(BoneId) -> Option<BoneFrame>,
+        hoses: impl Iterator<Item = (&'h HoseChain, f32)>,
+        out: &mut [BoneDeform],
+    ) {
         if self.bend_torso {
             bend_torso(rig, pose, out);
         }
         if self.sbend {
             apply_sbends(rig, pose, cell, out);
+        }
+        for (chain, side) in hoses {
+            apply_hose(rig, pose, chain, side, out);
         }
         // Last: it reads the limbs' curves as the other shapes leave them.
         if self.follow_ends {
@@ -191,7 +208,7 @@ const MIN_TURN: f32 = 1e-5;
 /// turns about: for a bone that does not bend, the nearest bendable ancestor's drawn curve at
 /// its end, measured from its chord, where the bones between start at that end. `None` where
 /// the bone bends, hangs from no bendable bone, starts elsewhere, or the limb does not turn.
-fn end_turn(rig: &Rig, pose: &Pose, bone: BoneId, out: &[BoneDeform]) -> Option<(Vec2, f32)> {
+fn end_turn(rig: &Rig, pose: &Pose, bone: BoneId, out: &[BoneDeform]) -> Option<(Vec2, f32, Vec2)> {
     let mut child = bone;
     loop {
         if rig.bone(child).bend().is_some() {
@@ -206,9 +223,14 @@ fn end_turn(rig: &Rig, pose: &Pose, bone: BoneId, out: &[BoneDeform]) -> Option<
         if pp.end.distance(joint) > 1e-4 * pp.length().max(1e-3) {
             return None;
         }
-        let tangent = out[parent.index()].direction(Vec2::new(rig.bone(parent).length(), 0.0));
+        let d = &out[parent.index()];
+        let tangent = d.direction(Vec2::new(rig.bone(parent).length(), 0.0));
         let turn = pp.axis().angle_to(tangent);
-        return (turn.abs() > MIN_TURN).then_some((joint, turn));
+        // A hose's end is the joint, or short of it when clamped: the art hangs from it.
+        let shift = d
+            .hose
+            .map_or(Vec2::ZERO, |h| h.curve.at(h.curve.length()).0 - joint);
+        return (turn.abs() > MIN_TURN || shift != Vec2::ZERO).then_some((joint, turn, shift));
     }
 }
 
@@ -219,17 +241,17 @@ fn end_turn(rig: &Rig, pose: &Pose, bone: BoneId, out: &[BoneDeform]) -> Option<
 /// the art's far end moves with the turn.
 pub fn turn_end_art(rig: &Rig, pose: &Pose, out: &mut [BoneDeform]) {
     for b in rig.bone_ids() {
-        let Some((joint, turn)) = end_turn(rig, pose, b, out) else {
+        let Some((joint, turn, shift)) = end_turn(rig, pose, b, out) else {
             continue;
         };
-        if !turn.is_finite() {
+        if !turn.is_finite() || !shift.is_finite() {
             continue;
         }
         let spin = Vec2::from_angle(turn);
         let bp = pose.bone(b);
         let (start, end) = (
-            joint + spin.rotate(bp.start - joint),
-            joint + spin.rotate(bp.end - joint),
+            joint + shift + spin.rotate(bp.start - joint),
+            joint + shift + spin.rotate(bp.end - joint),
         );
         let d = &mut out[b.index()];
         d.pose = BonePose {

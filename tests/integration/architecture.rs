@@ -24,6 +24,7 @@ const LAYERS: &[(&str, &[&str])] = &[
             "error",
             "anim",
             "sbend",
+            "hose",
             "line_of_action",
             "import",
             "bvh",

@@ -50,6 +50,7 @@ impl OptionWords<'_> {
             sbend: self.sbend,
             bend_torso: self.bend_torso,
             follow_ends: SolveOptions::default().follow_ends,
+            hose: SolveOptions::default().hose,
         })
     }
 

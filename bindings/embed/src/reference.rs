@@ -21,6 +21,7 @@ use std::path::Path;
 
 use glam::Vec2;
 use toonbend::render::{ClipRenderer, RenderSettings};
+use toonbend::solve::HoseOptions;
 use toonbend::{
     BendTuning, ClipBends, Curve, MotionSpace, Pose, RealtimeBender, RealtimeOptions, Rig, Smoothing,
     SolveOptions, sample, sample_into,
@@ -57,6 +58,7 @@ pub const SOLVE_OPTIONS: SolveOptions = SolveOptions {
     sbend: false,
     bend_torso: false,
     follow_ends: true,
+    hose: HoseOptions::RIGS,
 };
 
 /// The options of the joint-fed bender: smoothing `paper` (one tick late), `v_max` 300.
