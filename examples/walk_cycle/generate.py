@@ -2,6 +2,11 @@
 """Writes walker.json: the built-in rubber-hose walker and its clips `walk`, `run`, `throw`.
 
     python3 examples/walk_cycle/generate.py > examples/walk_cycle/walker.json
+    python3 examples/walk_cycle/generate.py --hose > examples/walk_cycle/walker_hose.json
+
+`--hose` writes the `hose` variant: the same walker and clips with the arms drawn as rubber
+hoses (each arm one curve of fixed length from shoulder to wrist, flopping through straight
+when the elbow changes sides), the legs as the paper's arcs.
 
 The walk is keyed from a real walk's sagittal joint angles over one gait cycle (the table
 below, measured from a motion capture of a plain walk; see docs/walker.md), resampled to a
@@ -185,7 +190,12 @@ GLOVES, GLOVES_FAR = "#fbf8f0", "#ddd8cc"
 INK_W = 1.8
 
 
-def bones():
+# The arms' hose in the `hose` variant: a round hose that eases straight, whose bend side
+# follows the elbow's and turns through straight over a few frames when it changes.
+ARM_HOSE = {"roundness": 0.9, "realism": 0.6, "flop": "auto", "flop_frames": 4}
+
+
+def bones(hose=False):
     def bend(child, bias, front=1, **kw):
         b = {"front": front, "child": child, "child_bias": bias}
         b.update(kw)
@@ -204,7 +214,7 @@ def bones():
              "bend": bend(f"foot_{side}", 1, alpha_deg=70, hinge_limit_deg=178)},
             {"name": f"foot_{side}", "parent": f"shin_{side}", "x": SHIN, "rotation": 90, "length": FOOT},
             {"name": f"upper_arm_{side}", "parent": "torso", "x": SHOULDER_AT, "rotation": 180,
-             "length": UPPER_ARM, "bend": bend(f"forearm_{side}", 1, alpha_deg=30)},
+             "length": UPPER_ARM, "bend": bend(f"forearm_{side}", 1, alpha_deg=30, **({"hose": ARM_HOSE} if hose else {}))},
             {"name": f"forearm_{side}", "parent": f"upper_arm_{side}", "x": UPPER_ARM, "length": FOREARM,
              "bend": bend(f"hand_{side}", 1, alpha_deg=25, hinge_limit_deg=178)},
             {"name": f"hand_{side}", "parent": f"forearm_{side}", "x": FOREARM, "length": HAND},
@@ -516,19 +526,19 @@ def throw_clip():
     return {"frames": frames, "loop": False, "timelines": timelines_from(frames, False, angles, hips)}
 
 
-def rig():
+def rig(hose=False):
     return {
         "format": "toonbend/1",
-        "name": "walker",
+        "name": "walker_hose" if hose else "walker",
         "fps": FPS,
         "y": "up",
         "bend": {"b_max_deg": 90, "v_max": 220, "alpha_deg": 30, "smoothing": "steady", "motion_space": "world"},
-        "bones": bones(),
+        "bones": bones(hose),
         "strokes": strokes(),
         "clips": {"walk": walk_clip(), "run": run_clip(), "throw": throw_clip()},
     }
 
 
 if __name__ == "__main__":
-    json.dump(rig(), sys.stdout, indent=1)
+    json.dump(rig(hose="--hose" in sys.argv[1:]), sys.stdout, indent=1)
     sys.stdout.write("\n")

@@ -6,6 +6,7 @@ use toonbend::words::Named;
 use toonbend::{BendTuning, ClipId, Curve, MotionSpace, Rig, Smoothing, SolveOptions};
 
 use super::fault::bad_input;
+use super::hose_flags::HoseFlags;
 use super::input;
 
 /// The built-in example character, embedded so that it works from any directory.
@@ -128,6 +129,8 @@ pub struct BendFlags {
     /// as the paper does.
     #[arg(long, value_name = "MODE", default_value = "follow")]
     pub end_art: EndArt,
+    #[command(flatten)]
+    pub hose: HoseFlags,
 }
 
 /// `--end-art`.
@@ -234,6 +237,7 @@ impl BendFlags {
             sbend: self.sbend,
             bend_torso: self.bend_torso,
             follow_ends: self.end_art == EndArt::Follow,
+            hose: self.hose.options()?,
         })
     }
 }

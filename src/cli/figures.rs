@@ -9,6 +9,7 @@ use toonbend::{ClipBends, ClipId, Rig, Smoothing, SolveOptions};
 
 use super::common::{BUILTIN_WALKER, BendFlags, choose_clip, load_rig};
 use super::fault::bad_input;
+use super::hose_flags::{HoseLength, hose_cells};
 use super::output::{Size, check_extension, check_output, parse_size, write_file};
 
 /// `toonbend compare RIG -o FILE.png [--gif FILE.gif]`.
@@ -69,6 +70,18 @@ pub struct SweepArgs {
         default_value = "15,30,60"
     )]
     b_max: Vec<f32>,
+    /// Compare hose roundnesses instead (0 to 1, comma separated): the rig's hoses, or every
+    /// limb chain made a hose when the rig has none.
+    #[arg(
+        long,
+        value_name = "R,...",
+        value_delimiter = ',',
+        conflicts_with = "hose_length"
+    )]
+    roundness: Vec<f32>,
+    /// Compare hose lengths instead (rig units, or `auto`, comma separated), as `--roundness`.
+    #[arg(long, value_name = "L,...", value_delimiter = ',')]
+    hose_length: Vec<HoseLength>,
     /// The image to write.
     #[arg(short, long, value_name = "FILE.png")]
     output: PathBuf,
@@ -202,7 +215,15 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
         options: SolveOptions::default(),
         force: a.force,
     };
-    jobs.sweep(&a.output, a.frame, &a.b_max, a.size)
+    if a.roundness.is_empty() && a.hose_length.is_empty() {
+        return jobs.sweep(&a.output, a.frame, &a.b_max, a.size);
+    }
+    jobs.hose_sweep(
+        &a.output,
+        a.frame,
+        &hose_cells(&rig, &a.roundness, &a.hose_length)?,
+        a.size,
+    )
 }
 
 /// What a comparison sheet shows, beside its bends.
@@ -295,6 +316,24 @@ impl Jobs<'_> {
             method(&self.options, smoothing)
         ));
         let sheet = figure::bmax_sweep(self.rig, self.clip, frame, &self.options, b_max, &style)
+            .map_err(|e| figure_error(e, "the sweep"))?;
+        self.write_png(path, &sheet)
+    }
+
+    fn hose_sweep(
+        &self,
+        path: &Path,
+        frame: usize,
+        cells: &[(String, SolveOptions)],
+        cell: Option<Size>,
+    ) -> anyhow::Result<()> {
+        let mut style = style_for(cells.len(), cell, true)?;
+        style.title = Some(format!(
+            "{}: \u{201c}{}\u{201d} frame {frame}, rubber hoses",
+            self.rig.name().unwrap_or("rig"),
+            self.rig.clip(self.clip).name(),
+        ));
+        let sheet = figure::option_sweep(self.rig, self.clip, frame, cells, &style)
             .map_err(|e| figure_error(e, "the sweep"))?;
         self.write_png(path, &sheet)
     }

@@ -9,6 +9,7 @@ mod export_spine;
 mod fault;
 mod figures;
 mod frames;
+mod hose_flags;
 mod import_bvh;
 mod import_spine;
 mod input;

@@ -10,7 +10,7 @@ use tiny_skia::Pixmap;
 
 use super::error::{FigureError, new_pixmap};
 use super::ghost::Ghost;
-use super::sheet::{SheetLayout, SheetStyle, SweepLayout, compose_sheet, compose_sweep};
+use super::sheet::{SheetLayout, SheetStyle, SweepLayout, compose_labelled, compose_sheet, sweep_label};
 use super::side_by_side::SideBySide;
 use crate::encode::{GifOptions, GifWriter};
 use crate::render::{ClipRenderer, RenderError, RenderSettings};
@@ -218,22 +218,37 @@ pub fn bmax_sweep(
     b_max_deg: &[f32],
     style: &SheetStyle,
 ) -> Result<Pixmap, FigureError> {
-    let layout = SweepLayout::new(b_max_deg.len(), style)?;
-    let settings = RenderSettings::cell(layout.cell_w, layout.cell_h);
-    let mut renderers = Vec::with_capacity(b_max_deg.len());
+    let mut cells = Vec::with_capacity(b_max_deg.len());
     for &b in b_max_deg {
         if !(b.is_finite() && (0.0..=180.0).contains(&b)) {
             return Err(FigureError::BadAngle(b));
         }
         let mut options = *base;
         options.tuning.b_max = Some(b.to_radians());
-        renderers.push(ClipRenderer::new(rig, clip, &options, &settings)?);
+        cells.push((sweep_label(b), options));
     }
+    option_sweep(rig, clip, frame, &cells, style)
+}
+
+/// A sweep of any solve setting: the same frame solved with each of `cells`' options, left
+/// to right, each under its label (as [`bmax_sweep`] does for the largest bend).
+pub fn option_sweep(
+    rig: &Rig,
+    clip: ClipId,
+    frame: usize,
+    cells: &[(String, SolveOptions)],
+    style: &SheetStyle,
+) -> Result<Pixmap, FigureError> {
+    let layout = SweepLayout::new(cells.len(), style)?;
+    let settings = RenderSettings::cell(layout.cell_w, layout.cell_h);
+    let mut renderers = Vec::with_capacity(cells.len());
+    for (_, options) in cells {
+        renderers.push(ClipRenderer::new(rig, clip, options, &settings)?);
+    }
+    let labels: Vec<String> = cells.iter().map(|c| c.0.clone()).collect();
     let first = FirstError::new();
-    let mut next = renderers.iter();
-    let sheet = compose_sweep(b_max_deg, style, |_, w, h| {
-        let r = next.next().expect("one renderer per value");
-        first.cell(r.frame_pixmap(frame), w, h)
+    let sheet = compose_labelled(&labels, style, |i, w, h| {
+        first.cell(renderers[i].frame_pixmap(frame), w, h)
     })?;
     first.finish(sheet)
 }

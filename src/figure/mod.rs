@@ -19,10 +19,14 @@ pub mod side_by_side;
 pub mod text;
 
 pub use colours::{ink, muted, paper, rule};
-pub use comparison::{SheetRow, bmax_sweep, comparison_gif, comparison_rows, comparison_sheet, cycle_frames};
+pub use comparison::{
+    SheetRow, bmax_sweep, comparison_gif, comparison_rows, comparison_sheet, cycle_frames, option_sweep,
+};
 pub use curves::{CurvePlot, CurveSeries};
 pub use curves_plot::{plot_curves, plot_curves_rgb};
 pub use error::FigureError;
-pub use sheet::{SheetLayout, SheetStyle, SweepLayout, compose_sheet, compose_sweep};
+pub use sheet::{
+    SheetLayout, SheetStyle, SweepLayout, compose_labelled, compose_sheet, compose_sweep, sweep_label,
+};
 pub use side_by_side::SideBySide;
 pub use text::{Align, Font, TextStyle};

@@ -478,18 +478,30 @@ pub fn compose_sweep(
     {
         return Err(FigureError::BadAngle(bad));
     }
-    let layout = SweepLayout::new(b_max_deg.len(), style)?;
+    let labels: Vec<String> = b_max_deg.iter().map(|&b| sweep_label(b)).collect();
+    compose_labelled(&labels, style, |i, w, h| cell(b_max_deg[i], w, h))
+}
+
+/// A sweep of any setting: one cell per label, left to right, each labelled under it.
+///
+/// `cell(index, cell_w, cell_h)` must return a pixmap of exactly `cell_w` x `cell_h`.
+pub fn compose_labelled(
+    labels: &[String],
+    style: &SheetStyle,
+    mut cell: impl FnMut(usize, u32, u32) -> Pixmap,
+) -> Result<Pixmap, FigureError> {
+    let layout = SweepLayout::new(labels.len(), style)?;
     let mut canvas = new_pixmap(layout.width, layout.height)?;
     canvas.fill(style.background);
     let font = Font::ubuntu_light();
     draw_title(&mut canvas, style, font);
     let label = TextStyle::new(style.label_px, style.ink).aligned(Align::Center);
     let line = (layout.width as f32 / BASE_WIDTH).round().max(1.0);
-    for (col, &b) in b_max_deg.iter().enumerate() {
-        let col = col as u32;
-        let pix = cell(b, layout.cell_w, layout.cell_h);
+    for (i, text) in labels.iter().enumerate() {
+        let col = i as u32;
+        let pix = cell(i, layout.cell_w, layout.cell_h);
         check_cell(
-            || format!("the cell of b_max {b}"),
+            || format!("the cell of {text}"),
             &pix,
             layout.cell_w,
             layout.cell_h,
@@ -500,7 +512,7 @@ pub fn compose_sweep(
             (y + layout.cell_h) as f32 + (layout.label_h as f32 + font.ascent(style.label_px) * 0.75) / 2.0;
         font.draw(
             &mut canvas,
-            &sweep_label(b),
+            text,
             x as f32 + layout.cell_w as f32 / 2.0,
             baseline,
             &label,
