@@ -11,6 +11,7 @@ mod counting_alloc;
 
 use counting_alloc::allocations;
 use glam::Vec2;
+use toonbend::solve::{FlopMode, HoseOptions};
 use toonbend::{BendTuning, MotionSpace, Pose, RealtimeBender, RealtimeOptions, Rig, Smoothing, sample_into};
 
 #[test]
@@ -27,7 +28,17 @@ fn ticks_after_the_first_allocate_nothing() {
         Smoothing::Spring { half_life: 0.04 },
         Smoothing::Paper,
     ];
-    for smoothing in smoothings {
+    // With every limb a rubber hose too, flopping automatically.
+    let hoses = [
+        HoseOptions::RIGS,
+        HoseOptions {
+            all: true,
+            flop: Some(FlopMode::Auto),
+            roundness: Some(0.6),
+            ..HoseOptions::RIGS
+        },
+    ];
+    for (smoothing, hose) in smoothings.into_iter().flat_map(|s| hoses.map(|h| (s, h))) {
         for space in [MotionSpace::World, MotionSpace::Root] {
             let options = RealtimeOptions {
                 smoothing,
@@ -36,6 +47,7 @@ fn ticks_after_the_first_allocate_nothing() {
                     ..BendTuning::default()
                 },
                 follow_ends: true,
+                hose,
             };
             let mut bender = RealtimeBender::new(&rig, options);
             let mut pose = Pose::default();
@@ -55,8 +67,9 @@ fn ticks_after_the_first_allocate_nothing() {
                         joints.extend(pose.bones.iter().map(|b| [b.start, b.end]));
                         bender.update_joints(joints, dt);
                     }
-                    let middle = bender.deformers(&rig)[thigh.index()].map(Vec2::new(22.5, 0.0));
-                    std::hint::black_box(middle);
+                    let d = bender.deformers(&rig)[thigh.index()];
+                    assert_eq!(d.hose.is_some(), hose.all, "the thigh is a hose when asked");
+                    std::hint::black_box(d.map(Vec2::new(22.5, 0.0)));
                     checksum += bender.bend(thigh).abs();
                 };
             // Warm-up: the first tick of each kind sizes the caller's own buffers.
@@ -69,7 +82,8 @@ fn ticks_after_the_first_allocate_nothing() {
             });
             assert_eq!(
                 n, 0,
-                "{smoothing:?} in {space:?}: {n} allocations over 1998 ticks"
+                "{smoothing:?} in {space:?}, hose {}: {n} allocations over 1998 ticks",
+                hose.all
             );
             assert!(checksum > 1.0, "the ticks bent the thigh ({checksum})");
         }

@@ -5,7 +5,9 @@ use glam::Vec2;
 use crate::anim::{BonePose, Pose};
 use crate::rig2d::{BoneId, MotionSpace, Rig};
 use crate::smoothing::{CausalSmoother, NotCausal, Smoothing};
-use crate::solve::{self, BendTuning, BoneDeform, BoneFrame, FrameSolver, SteadyTicker};
+use crate::solve::{
+    self, BendTuning, BoneDeform, BoneFrame, FrameSolver, HoseChain, HoseOptions, SteadyTicker,
+};
 
 /// Choices for a [`RealtimeBender`]. `Default` keeps the rig's settings and smooths with the
 /// steady smoothing ([`Smoothing::STEADY`]), whatever the rig's own smoothing.
@@ -19,6 +21,9 @@ pub struct RealtimeOptions {
     /// [`RealtimeBender::deformers`] turns the art at the end of each bent limb with it, as a
     /// clip's do by default ([`SolveOptions::follow_ends`](crate::SolveOptions::follow_ends)).
     pub follow_ends: bool,
+    /// Rubber hoses, as for a clip ([`SolveOptions::hose`](crate::SolveOptions::hose)); an
+    /// automatic flop turns at its frames' pace in the rig's frame rate, tick by tick.
+    pub hose: HoseOptions,
 }
 
 impl Default for RealtimeOptions {
@@ -28,6 +33,7 @@ impl Default for RealtimeOptions {
             smoothing: Smoothing::STEADY,
             tuning: BendTuning::default(),
             follow_ends: true,
+            hose: HoseOptions::RIGS,
         }
     }
 }
@@ -100,6 +106,12 @@ pub struct RealtimeBender {
     steady: Option<SteadyTicker>,
     deformers: Vec<BoneDeform>,
     follow_ends: bool,
+    /// The rubber hoses, each one's side now and on the tick before (for one tick of
+    /// latency), and the rig's frame rate that an automatic flop's pace is counted in.
+    hoses: Vec<HoseChain>,
+    sides: Vec<f32>,
+    sides_prev: Vec<f32>,
+    fps: f32,
     ticks: u64,
 }
 
@@ -131,6 +143,7 @@ impl RealtimeBender {
             Smoothing::Steady(s) => Some(SteadyTicker::new(&solver, n, s, rig.fps())),
             _ => None,
         };
+        let hoses = solve::hose_chains(rig, &options.hose);
         Ok(RealtimeBender {
             solver,
             space: options.tuning.motion_space_of(rig),
@@ -147,6 +160,10 @@ impl RealtimeBender {
             steady,
             deformers: Vec::with_capacity(n),
             follow_ends: options.follow_ends,
+            sides: vec![1.0; hoses.len()],
+            sides_prev: vec![1.0; hoses.len()],
+            hoses,
+            fps: rig.fps(),
             ticks: 0,
         })
     }
@@ -204,7 +221,23 @@ impl RealtimeBender {
         self.world.bones.clear();
     }
 
+    /// Moves each hose's side on by this tick (`dt` seconds, as frames of the rig's rate).
+    fn tick_sides(&mut self, dt: f32) {
+        self.sides_prev.copy_from_slice(&self.sides);
+        let steps = if dt.is_finite() && dt > 0.0 {
+            dt * self.fps
+        } else {
+            0.0
+        };
+        for (chain, side) in self.hoses.iter().zip(&mut self.sides) {
+            let previous = (self.ticks > 0).then_some(*side);
+            // A keyed flop has no clip to read its keys on: its first key holds.
+            *side = solve::next_side(chain, &self.world, None, previous, steps);
+        }
+    }
+
     fn finish_tick(&mut self, dt: f32) -> &[BoneFrame] {
+        self.tick_sides(dt);
         self.motion.bones.clear();
         self.motion.bones.extend_from_slice(&self.world.bones);
         solve::into_motion_space(&mut self.motion, self.space);
@@ -322,6 +355,10 @@ impl RealtimeBender {
             |b| column[b.index()].map(|k| out[k]),
             &mut self.deformers,
         );
+        let sides = if use_prev { &self.sides_prev } else { &self.sides };
+        for (chain, &side) in self.hoses.iter().zip(sides) {
+            solve::apply_hose(rig, pose, chain, side, &mut self.deformers);
+        }
         if self.follow_ends {
             solve::turn_end_art(rig, pose, &mut self.deformers);
         }

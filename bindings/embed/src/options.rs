@@ -82,6 +82,7 @@ impl OptionWords<'_> {
             smoothing,
             tuning: self.tuning()?,
             follow_ends: RealtimeOptions::default().follow_ends,
+            hose: RealtimeOptions::default().hose,
         })
     }
 

@@ -72,6 +72,7 @@ pub const JOINT_BENDER_OPTIONS: RealtimeOptions = RealtimeOptions {
         hyper_blend: None,
     },
     follow_ends: true,
+    hose: HoseOptions::RIGS,
 };
 
 /// Tick `i`'s length in seconds: 60 Hz with a deterministic jitter of +-25%.
