@@ -186,6 +186,13 @@ fn explain(message: &str) -> String {
             return unknown_name(rest, noun, kind == "field");
         }
     }
+    if let Some(name) = message.strip_prefix("data did not match any variant of untagged enum ") {
+        let words = TYPE_WORDS
+            .iter()
+            .find(|(serde, _)| serde.strip_prefix("enum ") == Some(name))
+            .map_or("another value", |(_, words)| words);
+        return format!("expected {words}");
+    }
     if let Some(rest) = message.strip_prefix("duplicate field `") {
         let name = rest.trim_end_matches('`');
         return format!("the field \"{name}\" appears twice");

@@ -37,6 +37,7 @@ mod format_doc;
 mod framing;
 #[cfg(feature = "render")]
 mod golden;
+mod hose;
 mod hyper_blend;
 #[cfg(feature = "render")]
 mod joints;
