@@ -274,3 +274,86 @@ fn a_bad_hose_is_named_with_its_place_and_what_was_expected() {
         "{e}"
     );
 }
+
+/// Each arm's drawn turn on every frame of `clip`: the angle from the limb's drawn tangent
+/// at the shoulder to the one at the wrist, the bend a viewer reads off the whole arm.
+fn drawn_turns(rig: &Rig, clip: &str, options: &SolveOptions) -> Vec<Vec<f32>> {
+    let id = rig.clip_id(clip).unwrap();
+    let bends = ClipBends::solve(rig, id, options);
+    let arms: Vec<_> = ["l", "r"]
+        .iter()
+        .map(|s| {
+            let (u, l) = (
+                rig.bone_id(&format!("upper_arm_{s}")).unwrap(),
+                rig.bone_id(&format!("forearm_{s}")).unwrap(),
+            );
+            (u, l, rig.bone(l).length())
+        })
+        .collect();
+    let mut series = vec![Vec::new(); arms.len()];
+    for t in 0..bends.frames() {
+        let pose = sample(rig, Some(id), t as f32);
+        let out = bends.deformers(rig, &pose, t);
+        for (k, &(u, l, l2)) in arms.iter().enumerate() {
+            let start = out[u.index()].direction(Vec2::ZERO);
+            let end = out[l.index()].direction(Vec2::new(l2, 0.0));
+            // Unwrapped: a hose curling past half a turn goes on past 180 degrees.
+            let turn = start.angle_to(end);
+            let turn = series[k].last().map_or(turn, |&prev: &f32| {
+                let d = turn - prev;
+                prev + (d + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU) - std::f32::consts::PI
+            });
+            series[k].push(turn);
+        }
+    }
+    series
+}
+
+#[test]
+fn the_hose_adds_no_pops_to_the_drawn_arms() {
+    let rig = hose_walker();
+    let off = SolveOptions {
+        hose: HoseOptions {
+            off: true,
+            ..HoseOptions::RIGS
+        },
+        ..SolveOptions::default()
+    };
+    for clip in ["walk", "run", "throw"] {
+        let looping = rig.clip(rig.clip_id(clip).unwrap()).looping();
+        let count = |o: &SolveOptions| -> Vec<usize> {
+            drawn_turns(&rig, clip, o)
+                .iter()
+                .map(|s| toonbend::pops::count_pops(s, looping, rig.fps()))
+                .collect()
+        };
+        let (paper, hose) = (count(&off), count(&SolveOptions::default()));
+        let unbent = |o: &SolveOptions| SolveOptions {
+            tuning: BendTuning {
+                b_max: Some(0.0),
+                ..BendTuning::default()
+            },
+            ..*o
+        };
+        let (skeleton, pure) = (count(&unbent(&off)), count(&unbent(&SolveOptions::default())));
+        println!("{clip}: unbent {skeleton:?} as bones, {pure:?} as hoses");
+        println!("{clip}: drawn-arm pops (left, right) {paper:?} as arcs, {hose:?} as hoses");
+        // The motion bends add none on top of the hose.
+        for (h, p) in hose.iter().zip(&pure) {
+            assert!(
+                h <= p,
+                "{clip}: the motion bends pop the hose {h} times, {p} without them"
+            );
+        }
+        // Where the skeleton's keys are not faster than the pop rule, the hose pops nowhere.
+        // (The throw's release unfolds the elbow 28 degrees a frame; the hose's ends turn
+        // about 1.65 times the elbow's angle, past the rule's 30: see the README.)
+        if clip != "throw" {
+            assert_eq!((paper.clone(), hose.clone()), (vec![0, 0], vec![0, 0]), "{clip}");
+        }
+        assert!(
+            skeleton.iter().all(|&n| n == 0),
+            "{clip}: the keys themselves do not pop"
+        );
+    }
+}
