@@ -6,7 +6,8 @@
 
 `--hose` writes the `hose` variant: the same walker and clips with the arms drawn as rubber
 hoses (each arm one curve of fixed length from shoulder to wrist, flopping through straight
-when the elbow changes sides), the legs as the paper's arcs.
+when the elbow changes sides), the legs as the paper's arcs, and a fourth clip, `wave`, whose
+elbow changes sides.
 
 The walk is keyed from a real walk's sagittal joint angles over one gait cycle (the table
 below, measured from a motion capture of a plain walk; see docs/walker.md), resampled to a
@@ -526,6 +527,31 @@ def throw_clip():
     return {"frames": frames, "loop": False, "timelines": timelines_from(frames, False, angles, hips)}
 
 
+def wave_clip():
+    """The hose variant's `wave`: standing, the near arm raised, its elbow keyed to fold one
+    way, then the other (a step between two frames, twice a cycle): where the skeleton's
+    elbow snaps to the other side, an automatic flop turns the hose through straight."""
+    frames = 24
+
+    def elbow(folded_back):
+        return -70.0 if folded_back else 70.0
+
+    def angles(f):
+        folded_back = 6 <= f < 18
+        return {
+            "lean": 0.0, "thigh_l": 0.0, "knee_l": 0.0, "foot_l": FLAT_FOOT,
+            "thigh_r": 0.0, "knee_r": 0.0, "foot_r": FLAT_FOOT,
+            # The upper arm turns by half the elbow's change, so the hand stays where it was
+            # (the bones are nearly as long as each other) while the elbow goes to the other side.
+            "arm_l": 75.0 + 8.0 * math.sin(2 * math.pi * f / frames) - 0.5 * elbow(folded_back),
+            "elbow_l": elbow(folded_back),
+            "wrist_l": 0.0, "arm_r": -5.0, "elbow_r": 20.0,
+        }
+
+    hips = [(0.0, HIP_Y)] * (frames + 1)
+    return {"frames": frames, "loop": True, "timelines": timelines_from(frames, True, angles, hips)}
+
+
 def rig(hose=False):
     return {
         "format": "toonbend/1",
@@ -535,7 +561,7 @@ def rig(hose=False):
         "bend": {"b_max_deg": 90, "v_max": 220, "alpha_deg": 30, "smoothing": "steady", "motion_space": "world"},
         "bones": bones(hose),
         "strokes": strokes(),
-        "clips": {"walk": walk_clip(), "run": run_clip(), "throw": throw_clip()},
+        "clips": {"walk": walk_clip(), "run": run_clip(), "throw": throw_clip(), **({"wave": wave_clip()} if hose else {})},
     }
 
 
