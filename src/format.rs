@@ -213,8 +213,9 @@ pub struct HoseFile {
     #[serde(default)]
     pub overshoot: OvershootFile,
     /// The bend side: `"hinge"` (the skeleton's middle joint, the default), `"auto"` (the
-    /// same, turned through straight over `flop_frames` when it changes) or keys of +1
-    /// (bulging left of the line from root to end) and -1.
+    /// same, turned through straight over `flop_frames` when it changes) or keys of a
+    /// multiplier on the hinge's side (1 as the skeleton bends, -1 flopped, between: through
+    /// straight).
     #[serde(default)]
     pub flop: FlopFile,
     /// Frames an automatic flop takes from one side to the other. Default 4.
@@ -241,7 +242,7 @@ pub enum OvershootFile {
 pub enum FlopFile {
     /// `"hinge"` or `"auto"`.
     Word(FlopWordFile),
-    /// Keys of the side, +1 or -1 (values between pass through straight).
+    /// Keys of a multiplier on the hinge's side, from -1 to 1.
     Keys(Vec<KeyFile<f32>>),
 }
 

@@ -177,8 +177,8 @@ pub enum Flop {
     /// The side of the skeleton's middle joint, turned through straight over
     /// [`Hose::flop_frames`] when it changes, instead of snapping.
     Auto,
-    /// Keyed: +1 bulges to the left of the line from the root joint to the end joint, -1 to
-    /// the right; values between pass through straight (keys on the clip's frames).
+    /// Keyed (on the clip's frames): a multiplier on the middle joint's side, 1 as the
+    /// skeleton bends, -1 flopped to the other side, values between passing through straight.
     Keyed(Timeline<f32>),
 }
 
