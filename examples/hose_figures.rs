@@ -38,7 +38,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .map(|&r| (format!("--roundness {r}"), hose(|h| h.roundness = Some(r))))
         .collect();
-    write("hose_roundness.png", &option_sweep(&rig, clip("run")?, 4, &cells, &style)?)?;
+    write(
+        "hose_roundness.png",
+        &option_sweep(&rig, clip("run")?, 4, &cells, &style)?,
+    )?;
 
     // The wave: the keyed elbow changes sides between frames 5 and 6.
     let frames: Vec<usize> = (4..=10).collect();
@@ -76,6 +79,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("hose + motion bend".to_string(), SolveOptions::default()),
         ("the paper's arcs (--no-hose)".to_string(), hose(|h| h.off = true)),
     ];
-    write("hose_motion.png", &option_sweep(&rig, clip("run")?, 1, &cells, &style)?)?;
+    write(
+        "hose_motion.png",
+        &option_sweep(&rig, clip("run")?, 1, &cells, &style)?,
+    )?;
     Ok(())
 }

@@ -300,7 +300,7 @@ impl HoseCurve {
         self.profile.corner != 0.0
     }
 
-    fn to_world(&self, local: Vec2) -> Vec2 {
+    fn place(&self, local: Vec2) -> Vec2 {
         let l = local * self.scale;
         self.origin
             + Vec2::new(
@@ -335,7 +335,7 @@ impl HoseCurve {
             let i = p.pieces.iter().rposition(|q| q.s0 <= s).unwrap_or(0);
             p.pieces[i].at(s - p.pieces[i].s0)
         };
-        (self.to_world(local), self.turn_dir(angle))
+        (self.place(local), self.turn_dir(angle))
     }
 
     /// The world point of a hose-frame offset: `s` along the hose, `v` across it to the left

@@ -4,6 +4,7 @@
 
 use glam::Vec2;
 
+#[cfg(feature = "render")]
 use toonbend::geom::{PreparedRig, signed_area2};
 use toonbend::solve::{FlopMode, HoseOptions};
 use toonbend::{BendTuning, BoneDeform, ClipBends, Rig, SolveOptions, sample};
@@ -206,6 +207,7 @@ fn an_automatic_flop_passes_through_the_straight_limb() {
 }
 
 /// The tube's area: its pieces are one outline when the limb is straight.
+#[cfg(feature = "render")]
 fn tube_area(rig: &Rig, options: &SolveOptions, frame: usize) -> f32 {
     let clip = rig.clip_id("pull").unwrap();
     let bends = ClipBends::solve(rig, clip, options);
@@ -217,6 +219,7 @@ fn tube_area(rig: &Rig, options: &SolveOptions, frame: usize) -> f32 {
     body.runs().map(|(run, _)| 0.5 * signed_area2(run).abs()).sum()
 }
 
+#[cfg(feature = "render")]
 #[test]
 fn a_stretched_hose_keeps_its_area() {
     // The chain pulled to 1.2 times its length by its bones' stretch.
