@@ -60,13 +60,13 @@ pub struct HoseFlags {
     pub no_hose: bool,
     /// The hoses' roundness, from 0 (the bones' straight segments with a round joint) to 1
     /// (one arc; the default).
-    #[arg(long, value_name = "R")]
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
     pub roundness: Option<f32>,
     /// The hoses' length in rig units, or `auto` (the sum of the chain's bones' lengths).
-    #[arg(long, value_name = "L|auto")]
+    #[arg(long, value_name = "L|auto", allow_hyphen_values = true)]
     pub hose_length: Option<HoseLength>,
     /// From 0 (the straightening eased) to 1 (snaps straight as two-bone IK; the default).
-    #[arg(long, value_name = "R")]
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
     pub realism: Option<f32>,
     /// What a hose does past its length: `stretch` (the default) or `clamp`.
     #[arg(long, value_name = "MODE")]
@@ -76,7 +76,7 @@ pub struct HoseFlags {
     #[arg(long, value_name = "MODE")]
     pub flop: Option<FlopFlag>,
     /// Frames an automatic flop takes from one side to the other (default 4).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub flop_frames: Option<f32>,
 }
 

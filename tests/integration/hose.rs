@@ -360,3 +360,100 @@ fn the_hose_adds_no_pops_to_the_drawn_arms() {
         );
     }
 }
+
+#[test]
+fn a_keyed_flop_multiplies_the_hinges_side() {
+    // The elbow folds one way all clip long; the keys flop the hose over and back.
+    let keyed = FLOPPING
+        .replace(
+            r#""flop": "auto", "flop_frames": 6"#,
+            r#""flop": [ { "frame": 0, "value": 1 }, { "frame": 4, "value": 1 }, { "frame": 8, "value": -1 } ]"#,
+        )
+        .replace(r#"{ "frame": 12, "value": 40 }"#, r#"{ "frame": 12, "value": -40 }"#)
+        .replace(r#"{ "frame": 12, "value": -80 }"#, r#"{ "frame": 12, "value": 80 }"#);
+    let rig = Rig::from_json(&keyed).unwrap();
+    let clip = rig.clip_id("fold").unwrap();
+    let bends = ClipBends::solve(&rig, clip, &SolveOptions::default());
+    let hinge = bends.hose_side(0, 0);
+    assert_eq!(hinge.abs(), 1.0);
+    assert_eq!(bends.hose_side(4, 0), hinge);
+    assert!(
+        (bends.hose_side(6, 0)).abs() < 1e-6,
+        "halfway through the flop: straight"
+    );
+    assert_eq!(bends.hose_side(8, 0), -hinge);
+    assert_eq!(bends.hose_side(20, 0), -hinge, "the last key holds");
+}
+
+#[cfg(feature = "cli")]
+mod cli {
+    use crate::support::{scratch, toonbend};
+
+    #[test]
+    fn sweep_sets_roundnesses_and_lengths_side_by_side() {
+        let dir = scratch("hose_sweep");
+        for (flag, values) in [("--roundness", "0,0.5,1"), ("--hose-length", "40,auto")] {
+            let png = dir.join(format!("{}.png", &flag[2..]));
+            let shown = png.display().to_string();
+            let out = toonbend(&[
+                "sweep",
+                "builtin:walker",
+                "--clip",
+                "run",
+                "--frame",
+                "4",
+                flag,
+                values,
+                "-o",
+                &shown,
+                "--force",
+            ]);
+            assert_eq!(
+                out.status.code(),
+                Some(0),
+                "{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            let img = image::open(&png).unwrap();
+            assert!(img.width() > 0);
+        }
+    }
+
+    #[test]
+    fn bad_hose_flags_are_usage_errors_that_say_what_was_expected() {
+        for (args, expected) in [
+            (
+                &["--hose", "--roundness", "1.5"][..],
+                "--roundness: expected a number from 0 to 1",
+            ),
+            (
+                &["--hose", "--hose-length", "-3"][..],
+                "--hose-length: expected a length above 0",
+            ),
+            (
+                &["--hose", "--realism", "nan"][..],
+                "--realism: expected a number from 0 to 1",
+            ),
+            (
+                &["--hose", "--flop-frames", "0"][..],
+                "--flop-frames: expected frames from 1 to 1000",
+            ),
+        ] {
+            let mut all = vec!["inspect", "builtin:walker", "--summary"];
+            all.extend_from_slice(args);
+            let out = toonbend(&all);
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+            assert!(err.contains(expected), "{args:?}: {err}");
+        }
+        let out = toonbend(&[
+            "inspect",
+            "builtin:walker",
+            "--summary",
+            "--hose",
+            "--flop",
+            "auto",
+        ]);
+        assert_eq!(out.status.code(), Some(0));
+    }
+}
