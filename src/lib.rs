@@ -99,6 +99,9 @@
 //! - [`line_of_action`] and [`sbend`]: options beyond the paper (a spine curve, S- and C-bends),
 //!   drawn through [`SolveOptions::sbend`] and [`SolveOptions::bend_torso`] (see
 //!   [`solve::Shaping`]); with `render`, the line of action and speed lines as overlays.
+//! - [`hose`]: rubber-hose limbs, a two-bone chain drawn as one curve of fixed length between
+//!   its end joints (a bone's `"hose"` in the rig, or [`SolveOptions::hose`]), the motion bends
+//!   shaping it; also in real time.
 //! - With the `render` feature: `geom` (stroke geometry: the model's paths as kurbo Bezier
 //!   paths, flattened and bent), `render` (one frame's composition for every painter, and the
 //!   tiny-skia painter), `encode` (the one PNG encoder, and the frame sinks: a PNG directory,

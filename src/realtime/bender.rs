@@ -231,7 +231,7 @@ impl RealtimeBender {
         };
         for (chain, side) in self.hoses.iter().zip(&mut self.sides) {
             let previous = (self.ticks > 0).then_some(*side);
-            // A keyed flop has no clip to read its keys on: its first key holds.
+            // A keyed flop has no clip to read its keys on: the hinge's side, unflopped.
             *side = solve::next_side(chain, &self.world, None, previous, steps);
         }
     }
