@@ -11,8 +11,10 @@
 
 mod clips;
 mod error;
+mod hose;
 mod issues;
 mod json;
+mod keys;
 mod limits;
 mod nearest;
 mod path;

@@ -25,10 +25,8 @@ pub use clip::ClipBends;
 pub use deform::{BoneDeform, deformers_into};
 pub use frame_rule::{BoneFrame, PairBlend, hinge_is_hyperextended};
 pub(crate) use frame_rule::{FrameSolver, into_motion_space};
-pub use hose::{
-    FlopMode, HoseChain, HoseOptions, apply_hose, clip_sides, hinge_side, hose_chains, hose_end, next_side,
-};
-pub use options::{BendTuning, SolveOptions};
+pub use hose::{HoseChain, apply_hose, clip_sides, hinge_side, hose_chains, next_side};
+pub use options::{BendTuning, FlopMode, HoseOptions, SolveOptions};
 pub use shape::{
     SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends, turn_end_art,
 };

@@ -7,11 +7,9 @@ use glam::Vec2;
 use super::issues::Issues;
 use super::limits::{Limits, exceeded};
 use super::{Problem, RigError, nearest};
-use crate::format::{
-    FlopFile, FlopWordFile, HoseFile, MotionSpaceFile, OvershootFile, RigFile, SmoothingFile,
-};
+use crate::format::{MotionSpaceFile, RigFile, SmoothingFile};
 use crate::rig2d::ranges::MAX_FPS;
-use crate::rig2d::{Bone, BoneBend, BoneId, Flop, GlobalBend, Hose, HoseSettings, MotionSpace, Overshoot};
+use crate::rig2d::{Bone, BoneBend, BoneId, GlobalBend, MotionSpace};
 use crate::smoothing::Smoothing;
 
 /// Bone names to ids, for lookups in linear time over a file.
@@ -297,70 +295,8 @@ pub(super) fn convert_bones(
         if !chain {
             issues.push(at.clone(), Problem::HoseWithoutChain { bone: b.name.clone() });
         }
-        bones[i].hose = Some(hose(issues, &at, hf));
+        bones[i].hose = Some(super::hose::hose(issues, &at, hf));
     }
     issues.subject = None;
     Ok(bones)
-}
-
-/// A hose's settings, each checked in range.
-fn hose(issues: &mut Issues, at: &str, hf: &HoseFile) -> Hose {
-    if let Some(l) = hf.length {
-        issues.size(&format!("{at}.length"), "length", l);
-    }
-    let unit = |issues: &mut Issues, what: &'static str, v: f32| {
-        issues.range(
-            &format!("{at}.{what}"),
-            what,
-            v,
-            (0.0..=1.0).contains(&v),
-            "from 0 to 1",
-        );
-    };
-    unit(issues, "roundness", hf.roundness);
-    unit(issues, "realism", hf.realism);
-    issues.range(
-        &format!("{at}.flop_frames"),
-        "flop_frames",
-        hf.flop_frames,
-        hf.flop_frames >= 1.0 && hf.flop_frames <= 1000.0,
-        "from 1 to 1000",
-    );
-    let flop = match &hf.flop {
-        FlopFile::Word(FlopWordFile::Hinge) => Flop::Hinge,
-        FlopFile::Word(FlopWordFile::Auto) => Flop::Auto,
-        FlopFile::Keys(keys) => Flop::Keyed(super::clips::keys(
-            issues,
-            &format!("{at}.flop"),
-            keys,
-            u32::MAX,
-            |&v: &f32| {
-                if (-1.0..=1.0).contains(&v) {
-                    Ok(v)
-                } else {
-                    Err((
-                        "",
-                        Problem::OutOfRange {
-                            what: "flop",
-                            expected: "from -1 to 1",
-                            value: f64::from(v),
-                        },
-                    ))
-                }
-            },
-        )),
-    };
-    Hose {
-        settings: HoseSettings {
-            length: hf.length,
-            roundness: hf.roundness,
-            realism: hf.realism,
-            overshoot: match hf.overshoot {
-                OvershootFile::Stretch => Overshoot::Stretch,
-                OvershootFile::Clamp => Overshoot::Clamp,
-            },
-        },
-        flop,
-        flop_frames: hf.flop_frames,
-    }
 }

@@ -9,7 +9,7 @@ use crate::smoothing::Smoothing;
 use super::deform::{BoneDeform, deformers_into};
 use super::frame_rule::BoneFrame;
 use super::frame_rule::{FrameSolver, into_motion_space};
-use super::hose::{HoseChain, clip_sides, hose_chains};
+use super::hose::{HoseChain, apply_hose, clip_sides, hose_chains};
 use super::options::SolveOptions;
 use super::shape::Shaping;
 use super::steady;
@@ -169,15 +169,14 @@ impl ClipBends {
     pub fn deformers_into(&self, rig: &Rig, pose: &Pose, frame: usize, out: &mut Vec<BoneDeform>) {
         let cell = |b| self.get(frame, b).copied();
         deformers_into(rig, pose, cell, out);
+        self.shaping.apply_shapes(rig, pose, cell, out);
         let n = self.hoses.len();
-        let hoses = self.hoses.iter().enumerate().map(|(k, h)| {
-            let side = self
-                .sides
-                .get(frame.min(self.frames.saturating_sub(1)) * n + k)
-                .copied();
-            (h, side.unwrap_or(1.0))
-        });
-        self.shaping.apply_with_hoses(rig, pose, cell, hoses, out);
+        let row = frame.min(self.frames.saturating_sub(1)) * n;
+        for (k, h) in self.hoses.iter().enumerate() {
+            let side = self.sides.get(row + k).copied().unwrap_or(1.0);
+            apply_hose(rig, pose, h, side, out);
+        }
+        self.shaping.apply_ends(rig, pose, out);
     }
 
     /// The rubber hoses drawn (see [`HoseOptions`](super::HoseOptions)).

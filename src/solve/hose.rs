@@ -2,61 +2,14 @@
 //! with [`HoseOptions::all`]), which side each bends to, and the hose laid on their deformers
 //! over the paper's arcs (whose motion turns it keeps; see [`crate::hose`]).
 
-use glam::Vec2;
-
 use crate::anim::Pose;
 use crate::bend::BoneArc;
 use crate::hose::{HoseCurve, HoseInput, HoseSpan};
-use crate::rig2d::{BoneId, ClipId, Flop, Hose, Overshoot, Rig};
+use crate::rig2d::{BoneId, ClipId, Flop, Hose, Rig};
 
 use super::deform::BoneDeform;
+use super::options::{FlopMode, HoseOptions};
 use super::shape::sbend_chains;
-
-/// How a flop is chosen from the command line (a keyed flop comes from the rig file).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FlopMode {
-    /// The skeleton's middle joint's side on every frame.
-    Hinge,
-    /// The same, turned through straight over the hose's flop frames when it changes.
-    Auto,
-}
-
-/// Replacements for the rig's hose settings, for every hose of a solve. `Default` keeps the
-/// rig's hoses as they are (none, for a rig without).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct HoseOptions {
-    /// Every two-bone limb chain is a hose, with the rig's settings where it has them and
-    /// the defaults elsewhere.
-    pub all: bool,
-    /// No chain is a hose, whatever the rig says.
-    pub off: bool,
-    /// Replaces the hoses' roundness.
-    pub roundness: Option<f32>,
-    /// Replaces the hoses' length: `Some(None)` is the sum of the bones' lengths.
-    pub length: Option<Option<f32>>,
-    /// Replaces the hoses' realism.
-    pub realism: Option<f32>,
-    /// Replaces what the hoses do past their length.
-    pub overshoot: Option<Overshoot>,
-    /// Replaces the hoses' flop.
-    pub flop: Option<FlopMode>,
-    /// Replaces the frames an automatic flop takes.
-    pub flop_frames: Option<f32>,
-}
-
-impl HoseOptions {
-    /// The rig's hoses as they are: [`HoseOptions::default`], as a constant.
-    pub const RIGS: HoseOptions = HoseOptions {
-        all: false,
-        off: false,
-        roundness: None,
-        length: None,
-        realism: None,
-        overshoot: None,
-        flop: None,
-        flop_frames: None,
-    };
-}
 
 /// One hose: the chain's two bones and its settings with the options applied.
 #[derive(Clone, Debug, PartialEq)]
@@ -224,12 +177,4 @@ pub fn apply_hose(rig: &Rig, pose: &Pose, chain: &HoseChain, side: f32, out: &mu
         rate,
         front: front(chain.lower),
     });
-}
-
-/// Where the art at the end of `chain` hangs: the hose's end, which is the end joint unless
-/// the hose is clamped short of it.
-#[must_use]
-pub fn hose_end(out: &[BoneDeform], chain: &HoseChain) -> Option<Vec2> {
-    let span = out[chain.lower.index()].hose?;
-    Some(span.curve.at(span.curve.length()).0)
 }

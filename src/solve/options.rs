@@ -3,10 +3,8 @@
 //! ([`SolveOptions`]).
 
 use crate::bend::{BendParams, Curve};
-use crate::rig2d::{BoneBend, MotionSpace, Rig};
+use crate::rig2d::{BoneBend, MotionSpace, Overshoot, Rig};
 use crate::smoothing::Smoothing;
-
-use super::hose::HoseOptions;
 
 /// Replacements for the rig's bend settings, the same for a clip's solve
 /// ([`SolveOptions::tuning`]) and for the real-time bender
@@ -101,4 +99,50 @@ impl Default for SolveOptions {
             hose: HoseOptions::default(),
         }
     }
+}
+
+/// How a flop is chosen from the command line (a keyed flop comes from the rig file).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FlopMode {
+    /// The skeleton's middle joint's side on every frame.
+    Hinge,
+    /// The same, turned through straight over the hose's flop frames when it changes.
+    Auto,
+}
+
+/// Replacements for the rig's hose settings, for every hose of a solve. `Default` keeps the
+/// rig's hoses as they are (none, for a rig without).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct HoseOptions {
+    /// Every two-bone limb chain is a hose, with the rig's settings where it has them and
+    /// the defaults elsewhere.
+    pub all: bool,
+    /// No chain is a hose, whatever the rig says.
+    pub off: bool,
+    /// Replaces the hoses' roundness.
+    pub roundness: Option<f32>,
+    /// Replaces the hoses' length: `Some(None)` is the sum of the bones' lengths.
+    pub length: Option<Option<f32>>,
+    /// Replaces the hoses' realism.
+    pub realism: Option<f32>,
+    /// Replaces what the hoses do past their length.
+    pub overshoot: Option<Overshoot>,
+    /// Replaces the hoses' flop.
+    pub flop: Option<FlopMode>,
+    /// Replaces the frames an automatic flop takes.
+    pub flop_frames: Option<f32>,
+}
+
+impl HoseOptions {
+    /// The rig's hoses as they are: [`HoseOptions::default`], as a constant.
+    pub const RIGS: HoseOptions = HoseOptions {
+        all: false,
+        off: false,
+        roundness: None,
+        length: None,
+        realism: None,
+        overshoot: None,
+        flop: None,
+        flop_frames: None,
+    };
 }

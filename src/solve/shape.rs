@@ -14,7 +14,6 @@ use crate::sbend::bone_span;
 
 use super::deform::BoneDeform;
 use super::frame_rule::BoneFrame;
-use super::hose::{HoseChain, apply_hose};
 use super::options::SolveOptions;
 
 /// Which shapes beyond the paper's arcs a frame's deformers get. `Default`: none.
@@ -45,7 +44,8 @@ impl Shaping {
     }
 
     /// Reshapes the deformers of one frame (built by
-    /// [`deformers_into`](super::deformers_into) from the same `pose` and `cell`).
+    /// [`deformers_into`](super::deformers_into) from the same `pose` and `cell`): the
+    /// shapes, then the end art.
     pub fn apply(
         &self,
         rig: &Rig,
@@ -53,17 +53,16 @@ impl Shaping {
         cell: impl Fn(BoneId) -> Option<BoneFrame>,
         out: &mut [BoneDeform],
     ) {
-        self.apply_with_hoses(rig, pose, cell, std::iter::empty(), out);
+        self.apply_shapes(rig, pose, cell, out);
+        self.apply_ends(rig, pose, out);
     }
 
-    /// As [`Shaping::apply`], with rubber `hoses` (each with its side on this frame) laid
-    /// over the limbs' curves before the end art is turned.
-    pub fn apply_with_hoses<'h>(
+    /// The shapes of [`Shaping::apply`] without the end art: the torso and the S-bends.
+    pub fn apply_shapes(
         &self,
         rig: &Rig,
         pose: &Pose,
         cell: impl Fn(BoneId) -> Option<BoneFrame>,
-        hoses: impl Iterator<Item = (&'h HoseChain, f32)>,
         out: &mut [BoneDeform],
     ) {
         if self.bend_torso {
@@ -72,10 +71,11 @@ impl Shaping {
         if self.sbend {
             apply_sbends(rig, pose, cell, out);
         }
-        for (chain, side) in hoses {
-            apply_hose(rig, pose, chain, side, out);
-        }
-        // Last: it reads the limbs' curves as the other shapes leave them.
+    }
+
+    /// The end art of [`Shaping::apply`], last: it reads the limbs' curves as the shapes (and
+    /// any hoses laid since) leave them.
+    pub fn apply_ends(&self, rig: &Rig, pose: &Pose, out: &mut [BoneDeform]) {
         if self.follow_ends {
             turn_end_art(rig, pose, out);
         }
