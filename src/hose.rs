@@ -191,7 +191,7 @@ impl HoseInput {
 /// Eases the reach `x` (distance over the hose's straightest chord, in 0..1) toward 1 so that
 /// the bend reaches 0 with a finite slope instead of a square root's: the identity below the
 /// eased zone, then a cubic meeting 1 with zero slope. `realism` 1 is the identity (the snap
-/// of two-bone IK), 0 eases over the last [`SOFT_REACH`] of the reach.
+/// of two-bone IK), 0 eases over the last 35% of the reach.
 #[must_use]
 pub fn ease_reach(x: f32, realism: f32) -> f32 {
     let width = SOFT_REACH * (1.0 - realism.clamp(0.0, 1.0));
