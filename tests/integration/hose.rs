@@ -457,3 +457,35 @@ mod cli {
         assert_eq!(out.status.code(), Some(0));
     }
 }
+
+#[test]
+fn the_hose_walker_without_its_hoses_is_the_walker() {
+    let walker =
+        Rig::from_json(&std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap())
+            .unwrap();
+    let hosed = hose_walker();
+    let off = SolveOptions {
+        hose: HoseOptions {
+            off: true,
+            ..HoseOptions::RIGS
+        },
+        ..SolveOptions::default()
+    };
+    for clip in ["walk", "run", "throw"] {
+        let (a, b) = (walker.clip_id(clip).unwrap(), hosed.clip_id(clip).unwrap());
+        let (ba, bb) = (
+            ClipBends::solve(&walker, a, &SolveOptions::default()),
+            ClipBends::solve(&hosed, b, &off),
+        );
+        assert!(bb.hoses().is_empty());
+        for t in 0..ba.frames() {
+            let pose = sample(&walker, Some(a), t as f32);
+            assert_eq!(pose, sample(&hosed, Some(b), t as f32));
+            assert_eq!(
+                ba.deformers(&walker, &pose, t),
+                bb.deformers(&hosed, &pose, t),
+                "{clip} {t}"
+            );
+        }
+    }
+}
