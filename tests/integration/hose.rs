@@ -489,3 +489,49 @@ fn the_hose_walker_without_its_hoses_is_the_walker() {
         }
     }
 }
+
+#[test]
+fn a_clamped_hose_stays_at_its_length_and_the_hand_follows_its_end() {
+    let rig = Rig::from_json(
+        &FLOPPING
+            .replace(
+                r#""bend": { "front": 1 } }"#,
+                r#""bend": { "front": 1 } },
+    { "name": "hand", "parent": "lower", "x": 30, "length": 8 }"#,
+            )
+            .replace(r#""flop": "auto""#, r#""flop": "auto", "overshoot": "clamp""#)
+            .replace(
+                r#""clips": { "fold""#,
+                r#""clips": { "pull": { "frames": 10, "timelines": {
+            "upper": { "stretch": [ { "frame": 0, "value": 1 }, { "frame": 9, "value": 1.2 } ] },
+            "lower": { "stretch": [ { "frame": 0, "value": 1 }, { "frame": 9, "value": 1.2 } ] } } },
+          "fold""#,
+            ),
+    )
+    .unwrap();
+    let clip = rig.clip_id("pull").unwrap();
+    let bends = ClipBends::solve(&rig, clip, &SolveOptions::default());
+    let pose = sample(&rig, Some(clip), 9.0);
+    let out = bends.deformers(&rig, &pose, 9);
+    let (upper, lower, hand) = (
+        rig.bone_id("upper").unwrap(),
+        rig.bone_id("lower").unwrap(),
+        rig.bone_id("hand").unwrap(),
+    );
+    let root = pose.bone(upper).start;
+    let wrist = pose.bone(lower).end;
+    assert!(
+        (root.distance(wrist) - 72.0).abs() < 1e-3,
+        "the joints are pulled 1.2 times apart"
+    );
+    let end = out[lower.index()].map(Vec2::new(30.0, 0.0));
+    let want = root + (wrist - root).normalize() * 60.0;
+    assert!(
+        end.distance(want) < 1e-3,
+        "the hose ends at its length: {end} vs {want}"
+    );
+    assert!(
+        out[hand.index()].pose.start.distance(end) < 1e-3,
+        "the hand hangs from the hose's end"
+    );
+}
