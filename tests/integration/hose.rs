@@ -535,3 +535,52 @@ fn a_clamped_hose_stays_at_its_length_and_the_hand_follows_its_end() {
         "the hand hangs from the hose's end"
     );
 }
+
+#[test]
+fn the_real_time_bender_draws_the_clips_hose() {
+    // Unbent (`b_max 0`), the hose is the pose's alone: the game's and the clip's agree.
+    let rig = hose_walker();
+    let run = rig.clip_id("run").unwrap();
+    let tuning = BendTuning {
+        b_max: Some(0.0),
+        ..BendTuning::default()
+    };
+    let hose = HoseOptions {
+        flop: Some(FlopMode::Hinge),
+        ..HoseOptions::RIGS
+    };
+    let clip = ClipBends::solve(
+        &rig,
+        run,
+        &SolveOptions {
+            tuning,
+            hose,
+            ..SolveOptions::default()
+        },
+    );
+    let mut bender = toonbend::RealtimeBender::new(
+        &rig,
+        toonbend::RealtimeOptions {
+            smoothing: toonbend::Smoothing::None,
+            tuning,
+            hose,
+            ..toonbend::RealtimeOptions::default()
+        },
+    );
+    for t in 0..clip.frames() {
+        let pose = sample(&rig, Some(run), t as f32);
+        bender.update(&pose, 1.0 / rig.fps());
+        let game = bender.deformers(&rig).to_vec();
+        let want = clip.deformers(&rig, &pose, t);
+        for h in clip.hoses() {
+            for b in [h.upper, h.lower] {
+                let p = Vec2::new(0.6 * rig.bone(b).length(), 3.0);
+                assert!(game[b.index()].hose.is_some());
+                assert!(
+                    game[b.index()].map(p).distance(want[b.index()].map(p)) < 1e-4,
+                    "frame {t}"
+                );
+            }
+        }
+    }
+}
