@@ -38,6 +38,7 @@ mod framing;
 #[cfg(feature = "render")]
 mod golden;
 mod hose;
+mod hose_walker;
 mod hyper_blend;
 #[cfg(feature = "render")]
 mod joints;
