@@ -143,6 +143,16 @@ const TYPE_WORDS: &[(&str, &str)] = &[
         "struct StrokeFile",
         "a stroke object {\"name\", \"bones\", \"kind\", \"path\"}",
     ),
+    (
+        "struct HoseFile",
+        "a hose object {\"roundness\": ..., \"flop\": ...}",
+    ),
+    ("enum OvershootFile", "\"stretch\" or \"clamp\""),
+    (
+        "enum FlopFile",
+        "\"hinge\", \"auto\" or a list of keys {\"frame\": F, \"value\": 1 or -1}",
+    ),
+    ("enum FlopWordFile", "\"hinge\" or \"auto\""),
     ("struct ClipFile", "a clip object {\"frames\": N, ...}"),
     (
         "struct BoneTimelinesFile",
@@ -175,6 +185,13 @@ fn explain(message: &str) -> String {
         if let Some(rest) = message.strip_prefix(&format!("unknown {kind} `")) {
             return unknown_name(rest, noun, kind == "field");
         }
+    }
+    if let Some(name) = message.strip_prefix("data did not match any variant of untagged enum ") {
+        let words = TYPE_WORDS
+            .iter()
+            .find(|(serde, _)| serde.strip_prefix("enum ") == Some(name))
+            .map_or("another value", |(_, words)| words);
+        return format!("expected {words}");
     }
     if let Some(rest) = message.strip_prefix("duplicate field `") {
         let name = rest.trim_end_matches('`');

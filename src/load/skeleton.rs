@@ -193,6 +193,7 @@ pub(super) fn convert_bones(
             rotation: b.rotation.to_radians(),
             length: b.length,
             bend: None,
+            hose: None,
             children: Vec::new(),
         });
         if let Some(p) = parent {
@@ -279,6 +280,22 @@ pub(super) fn convert_bones(
                 Problem::HingeWithoutBendableParent { bone: b.name.clone() },
             );
         }
+    }
+    // Hoses need the bend children.
+    for (i, b) in file.bones.iter().enumerate() {
+        let Some(hf) = b.bend.as_ref().and_then(|bf| bf.hose.as_ref()) else {
+            continue;
+        };
+        issues.subject = Some(format!("bone \"{}\"", b.name));
+        let at = format!("bones[{i}].bend.hose");
+        let chain = bones[i]
+            .bend
+            .and_then(|bb| bb.child)
+            .is_some_and(|c| bones[c.index()].bend.is_some());
+        if !chain {
+            issues.push(at.clone(), Problem::HoseWithoutChain { bone: b.name.clone() });
+        }
+        bones[i].hose = Some(super::hose::hose(issues, &at, hf));
     }
     issues.subject = None;
     Ok(bones)

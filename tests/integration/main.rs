@@ -39,6 +39,8 @@ mod framing;
 mod golden;
 #[cfg(feature = "cli")]
 mod harden_output;
+mod hose;
+mod hose_walker;
 mod hyper_blend;
 #[cfg(feature = "render")]
 mod joints;
