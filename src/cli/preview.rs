@@ -18,6 +18,7 @@ use std::sync::Arc;
 
 use super::common::choose_clip;
 use super::fault::bad_input;
+use super::messages::warn;
 
 /// `toonbend preview RIG`.
 #[derive(Debug, clap::Args)]
@@ -52,15 +53,15 @@ pub fn preview(a: &PreviewArgs) -> anyhow::Result<()> {
         return Err(bad_input("--allow-write: builtin:walker has no file to write"));
     }
     if !a.host.is_loopback() {
-        eprintln!(
-            "warning: listening on {}: other machines can reach the preview{}",
+        warn(format_args!(
+            "listening on {}: other machines can reach the preview{}",
             a.host,
             if a.allow_write {
                 " and write the rig file"
             } else {
                 ""
             }
-        );
+        ));
     }
     let bound = server::bind(a.host, a.port)?;
     let url = format!("http://{}/", bound.addr);
@@ -93,6 +94,8 @@ fn open_browser(url: &str) {
         .stderr(std::process::Stdio::null())
         .spawn()
     {
-        eprintln!("warning: --open: cannot start {program} ({e}); open {url} by hand");
+        warn(format_args!(
+            "--open: cannot start {program} ({e}); open {url} by hand"
+        ));
     }
 }
