@@ -46,6 +46,23 @@ const HINTS: &[(&str, Hint)] = &[
             step: 1.0,
         },
     ),
+    // The hose's two dials, each from 0 to 1 as in the rig file.
+    (
+        "roundness",
+        Hint::Range {
+            min: 0.0,
+            max: 1.0,
+            step: 0.05,
+        },
+    ),
+    (
+        "realism",
+        Hint::Range {
+            min: 0.0,
+            max: 1.0,
+            step: 0.05,
+        },
+    ),
     ("smoothing", Hint::WordAndParameter),
     // `table:FILE` is not offered: no file named by a request is ever read.
     ("curve", Hint::Words(named_curves)),
