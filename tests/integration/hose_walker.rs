@@ -44,16 +44,21 @@ fn drawn_turns(rig: &Rig, clip: &str, options: &SolveOptions) -> Vec<Vec<f32>> {
     series
 }
 
-#[test]
-fn the_hose_adds_no_pops_to_the_drawn_arms() {
-    let rig = hose_walker();
-    let off = SolveOptions {
+/// The default options with every hose of the rig switched off (`--no-hose`).
+fn hoses_off() -> SolveOptions {
+    SolveOptions {
         hose: HoseOptions {
             off: true,
             ..HoseOptions::RIGS
         },
         ..SolveOptions::default()
-    };
+    }
+}
+
+#[test]
+fn the_hose_adds_no_pops_to_the_drawn_arms() {
+    let rig = hose_walker();
+    let off = hoses_off();
     for clip in ["walk", "run", "throw"] {
         let looping = rig.clip(rig.clip_id(clip).unwrap()).looping();
         let count = |o: &SolveOptions| -> Vec<usize> {
@@ -99,13 +104,7 @@ fn the_hose_walker_without_its_hoses_is_the_walker() {
         Rig::from_json(&std::fs::read_to_string(root().join("examples/walk_cycle/walker.json")).unwrap())
             .unwrap();
     let hosed = hose_walker();
-    let off = SolveOptions {
-        hose: HoseOptions {
-            off: true,
-            ..HoseOptions::RIGS
-        },
-        ..SolveOptions::default()
-    };
+    let off = hoses_off();
     for clip in ["walk", "run", "throw"] {
         let (a, b) = (walker.clip_id(clip).unwrap(), hosed.clip_id(clip).unwrap());
         let (ba, bb) = (
