@@ -44,6 +44,8 @@ pub struct Bvh {
     pub(super) joints: Vec<Joint>,
     pub(super) channels: usize,
     pub(super) frame_time: f32,
+    /// The 1-based line of `Frame Time:`, which a refused resampling names.
+    pub(super) frame_time_line: usize,
     /// `frames * channels` values, frame after frame.
     pub(super) values: Vec<f32>,
 }
@@ -173,6 +175,12 @@ impl Bvh {
     #[must_use]
     pub fn frame(&self, frame: usize) -> &[f32] {
         &self.values[frame * self.channels..(frame + 1) * self.channels]
+    }
+
+    /// The 1-based line of the file's `Frame Time:`.
+    #[must_use]
+    pub fn frame_time_line(&self) -> usize {
+        self.frame_time_line
     }
 
     /// Seconds from the first frame to the last.

@@ -9,8 +9,9 @@ use super::floor::{MIN_CONTACTS, floor_contacts, floor_tilt};
 use super::looks::{front_of, looks};
 use super::options::{ImportError, ImportOptions, Plane};
 use super::project::{figure_height, keys, plane_right, skeleton, tracks};
-use super::segments::{bone_from, merged, segments};
+use super::segments::{bones_from, merged, segments};
 use crate::format::RigFile;
+use crate::load::Limits;
 use crate::import::{ClipKeys, Limb, Limbs, RigDraft, Side, file_text, sole_below_joint, tube_art};
 
 /// What the import found and chose.
@@ -83,8 +84,7 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
     }
     let segs = segments(bvh, options.scale)?;
     let start = options.first_frame as f32 * bvh.frame_time();
-    let span = (n - 1 - options.first_frame) as f32 * bvh.frame_time();
-    let frames = (span * options.fps + 1e-3).floor() as usize + 1;
+    let frames = resampled_frames(bvh, options, segs.len())?;
     let up = Vec3::Y;
     let right = plane_right(bvh, options);
 
@@ -121,12 +121,13 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
     let tracks = tracks(&segs, &joints2);
     let skeleton = skeleton(bvh, &segs, &tracks, &joints2);
     // Limbs by the joints' names, in the joints' order: the bone a joint starts, if any.
+    let from = bones_from(bvh.joints().len(), &segs);
     let names: Vec<(&str, Option<usize>)> = bvh
         .joints()
         .iter()
         .enumerate()
         .filter(|(_, j)| !j.end_site)
-        .map(|(i, j)| (j.name.as_str(), bone_from(&segs, i)))
+        .map(|(i, j)| (j.name.as_str(), from[i]))
         .collect();
     let limbs = Limbs::by_names(&skeleton, &names);
     let plane_outward = options.plane == Plane::Frontal;
@@ -180,6 +181,26 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
         file: draft.into_file(),
         report,
     })
+}
+
+/// Frames of the clip written: the capture's span at `options.fps`, counted in f64 (a huge
+/// `Frame Time:` must not wrap) and refused before anything is allocated when the clip would
+/// be above the default rig [`Limits`] (its frames, or frames x bones), which the rig written
+/// must load within.
+fn resampled_frames(bvh: &Bvh, options: &ImportOptions, bones: usize) -> Result<usize, ImportError> {
+    let limits = Limits::default();
+    let span = (bvh.frames() - 1 - options.first_frame) as f64 * f64::from(bvh.frame_time());
+    let frames = (span * f64::from(options.fps) + 1e-3).floor() + 1.0;
+    let max = (f64::from(limits.max_frames)).min((limits.max_bone_frames / bones.max(1) as u64) as f64);
+    if !(frames <= max) {
+        return Err(ImportError::TooManyFrames {
+            line: bvh.frame_time_line(),
+            frame_time: bvh.frame_time(),
+            frames,
+            max: max as u64,
+        });
+    }
+    Ok(frames as usize)
 }
 
 /// How many times the usual frame-to-frame step the first step is, when far larger.

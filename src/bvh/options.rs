@@ -72,6 +72,22 @@ pub enum ImportError {
     /// The capture has no frames.
     #[error("the capture has no frames")]
     NoFrames,
+    /// Resampled at the clip's rate the capture would make a clip above the rig's limits.
+    #[error(
+        "line {line}: Frame Time {frame_time} s makes the capture {frames:.0} frames long at the clip's rate, \
+         above the {max} a rig takes (max_frames, or max_bone_frames over the bones); a lower fps or a shorter \
+         capture gives fewer"
+    )]
+    TooManyFrames {
+        /// The 1-based line of `Frame Time:`.
+        line: usize,
+        /// Its value.
+        frame_time: f32,
+        /// The frames the resampling would give (may be infinite).
+        frames: f64,
+        /// The most allowed.
+        max: u64,
+    },
     /// Every joint sits on its parent: there is no segment to make a bone of.
     #[error("every joint of the capture sits on its parent: no segment to make a bone of")]
     NoSegments,

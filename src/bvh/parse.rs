@@ -11,6 +11,11 @@ use super::capture::{Bvh, BvhError, BvhProblem, Channel, Joint};
 const MAX_JOINTS: usize = 10_000;
 /// Most frames this reader takes.
 const MAX_FRAMES: usize = 10_000_000;
+/// Deepest nesting of joints (the root has depth 1, an end site counts): the default
+/// `max_depth` of a rig, as each joint makes at most one bone below the root's handle.
+/// Checked as each block opens, so that no deeper file is read further (the reader recurses
+/// once a level).
+pub const MAX_JOINT_DEPTH: usize = 64;
 
 /// A word of the hierarchy with its 1-based line.
 #[derive(Clone, Copy, Debug)]
@@ -151,6 +156,7 @@ fn block(
     c: &mut Cursor<'_>,
     joints: &mut Vec<Joint>,
     me: usize,
+    depth: usize,
     channels: &mut usize,
 ) -> Result<(), BvhError> {
     c.keyword("{", "\"{\"")?;
@@ -199,12 +205,12 @@ fn block(
             }
             "JOINT" if !joints[me].end_site => {
                 let name = c.name(t)?;
-                child(c, joints, me, name, false, t.line, channels)?;
+                child(c, joints, me, name, false, (t.line, depth + 1), channels)?;
             }
             "END" if !joints[me].end_site => {
                 c.keyword("Site", "\"Site\" after \"End\"")?;
                 let name = format!("{}_end", joints[me].name);
-                child(c, joints, me, name, true, t.line, channels)?;
+                child(c, joints, me, name, true, (t.line, depth + 1), channels)?;
             }
             _ => {
                 let expected = if joints[me].end_site {
@@ -225,9 +231,18 @@ fn child(
     parent: usize,
     name: String,
     end_site: bool,
-    line: usize,
+    (line, depth): (usize, usize),
     channels: &mut usize,
 ) -> Result<(), BvhError> {
+    if depth > MAX_JOINT_DEPTH {
+        return Err(BvhError::new(
+            line,
+            BvhProblem::TooMany {
+                what: "the depth of the joint hierarchy",
+                max: MAX_JOINT_DEPTH,
+            },
+        ));
+    }
     if joints.len() >= MAX_JOINTS {
         return Err(BvhError::new(
             line,
@@ -249,7 +264,7 @@ fn child(
         end_site,
     });
     let me = joints.len() - 1;
-    block(c, joints, me, channels)
+    block(c, joints, me, depth, channels)
 }
 
 /// The words of a header line after its label (`Frames:` or `Frame Time:`), checked.
@@ -312,7 +327,7 @@ fn parse(text: &str) -> Result<Bvh, BvhError> {
         end_site: false,
     }];
     let mut channels = 0usize;
-    block(&mut c, &mut joints, 0, &mut channels)?;
+    block(&mut c, &mut joints, 0, 1, &mut channels)?;
     if let Some(t) = c.peek() {
         return Err(found(t, "MOTION after the ROOT's block (one root per file)"));
     }
@@ -396,6 +411,7 @@ fn parse(text: &str) -> Result<Bvh, BvhError> {
         joints,
         channels,
         frame_time,
+        frame_time_line: m + 3,
         values,
     })
 }

@@ -80,12 +80,17 @@ pub(super) fn segments(bvh: &Bvh, scale: f32) -> Result<Vec<Seg>, ImportError> {
 /// `from>to` when that joint starts several.
 fn name_segments(bvh: &Bvh, segs: &mut [Seg]) {
     let joints = bvh.joints();
-    let mut taken: Vec<String> = vec![segs[0].name.clone()];
+    // Counted once: a search of every segment for each made a wide skeleton quadratic.
+    let mut starting = vec![0usize; joints.len()];
+    for s in segs.iter().skip(1) {
+        starting[s.from] += 1;
+    }
+    let mut taken: std::collections::HashSet<String> = std::collections::HashSet::new();
+    taken.insert(segs[0].name.clone());
     for k in 1..segs.len() {
         let from = segs[k].from;
-        let siblings = segs.iter().skip(1).filter(|s| s.from == from).count();
         let plain = joints[from].name.clone();
-        let mut name = if siblings == 1 && !taken.contains(&plain) {
+        let mut name = if starting[from] == 1 && !taken.contains(&plain) {
             plain
         } else {
             format!("{}>{}", joints[from].name, joints[segs[k].to].name)
@@ -96,20 +101,28 @@ fn name_segments(bvh: &Bvh, segs: &mut [Seg]) {
             name = format!("{base}#{i}");
             i += 1;
         }
-        taken.push(name.clone());
+        taken.insert(name.clone());
         segs[k].name = name;
     }
 }
 
-/// The bone starting at joint `j` (the first, if it starts several).
-pub(super) fn bone_from(segs: &[Seg], j: usize) -> Option<usize> {
-    segs.iter().skip(1).position(|s| s.from == j).map(|k| k + 1)
+/// The bone starting at each joint (the first, if it starts several).
+pub(super) fn bones_from(joints: usize, segs: &[Seg]) -> Vec<Option<usize>> {
+    let mut from = vec![None; joints];
+    for (k, s) in segs.iter().enumerate().skip(1) {
+        from[s.from].get_or_insert(k);
+    }
+    from
 }
 
 /// The joints that sit on their parent and so made no bone.
 pub(super) fn merged(bvh: &Bvh, segs: &[Seg]) -> Vec<String> {
+    let mut ends = vec![false; bvh.joints().len()];
+    for s in segs.iter().skip(1) {
+        ends[s.to] = true;
+    }
     (1..bvh.joints().len())
-        .filter(|&j| !segs.iter().any(|s| s.to == j) && !bvh.joints()[j].end_site)
+        .filter(|&j| !ends[j] && !bvh.joints()[j].end_site)
         .map(|j| bvh.joints()[j].name.clone())
         .collect()
 }

@@ -134,9 +134,16 @@ struct Part {
     order: i32,
 }
 
-/// The children of bone `k`.
-fn children(bones: &[BoneArt], k: usize) -> impl Iterator<Item = usize> + '_ {
-    (0..bones.len()).filter(move |&c| bones[c].parent == Some(k))
+/// The children of every bone, in order, listed once: walking a subtree through them costs
+/// its size, where a search of every bone for each step made a deep skeleton cubic.
+fn child_lists(bones: &[BoneArt]) -> Vec<Vec<usize>> {
+    let mut lists = vec![Vec::new(); bones.len()];
+    for (c, b) in bones.iter().enumerate() {
+        if let Some(p) = b.parent {
+            lists[p].push(c);
+        }
+    }
+    lists
 }
 
 /// What the art makes of a skeleton before drawing it.
@@ -152,7 +159,8 @@ struct Plan {
 
 impl Plan {
     fn new(bones: &[BoneArt]) -> Plan {
-        let children = |k: usize| children(bones, k);
+        let lists = child_lists(bones);
+        let children = |k: usize| lists[k].iter().copied();
         let role = |k: usize| bones[k].role;
         // What each hinge bone ends in: the forearm's hand (named, else its first child that is
         // not a thumb) and the shin's foot (named, else its first child).
@@ -266,7 +274,8 @@ fn strokes(bones: &[BoneArt], height: f32) -> Vec<StrokeFile> {
         spine,
         connector,
     } = &plan;
-    let children = |k: usize| children(bones, k);
+    let lists = child_lists(bones);
+    let children = |k: usize| lists[k].iter().copied();
     let role = |k: usize| roles[k];
     let under = |k: usize, r: Role| plan.under(bones, k, r);
     let is_limb = |k: usize, l: Limb| role(k) == Role::Limb(l);
