@@ -166,7 +166,7 @@ pub use load::{Issue, LimitExceeded, Limits, Problem, RigError};
 pub use realtime::{RealtimeBender, RealtimeOptions};
 pub use rig2d::{BoneId, ClipId, MotionSpace, Rig};
 pub use smoothing::Smoothing;
-pub use solve::{BendStats, BendTuning, BoneDeform, BoneFrame, ClipBends, SolveOptions};
+pub use solve::{BendStats, BendTuning, BoneDeform, BoneFrame, ClipBends, SolveMemoryError, SolveOptions};
 
 /// The code of `docs/embedding.md`, compiled as doctests.
 #[cfg(doctest)]

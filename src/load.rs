@@ -98,7 +98,7 @@ impl Rig {
         }
         check_json_depth(text, limits.max_json_depth)?;
         let file = json::parse_file(text)?;
-        let limits = limits::effective(file.limits.as_ref(), limits);
+        let limits = limits::effective(file.limits.as_ref(), limits)?;
         limits::check_counts(&file, &limits)?;
         build(file, &limits)
     }
@@ -136,6 +136,7 @@ fn check_size(len: usize, limits: &Limits) -> Result<(), RigError> {
             found: len as u64,
             path: String::new(),
             file_may_raise: false,
+            ceiling: false,
         }));
     }
     Ok(())
@@ -174,6 +175,7 @@ fn check_json_depth(text: &str, max: usize) -> Result<(), RigError> {
                         found: depth as u64,
                         path: format!("line {line}, column {column}"),
                         file_may_raise: false,
+                        ceiling: false,
                     }));
                 }
             }

@@ -14,6 +14,7 @@
 mod clip;
 mod deform;
 mod frame_rule;
+mod memory;
 mod options;
 mod shape;
 mod stats;
@@ -21,6 +22,7 @@ mod steady;
 
 pub use clip::ClipBends;
 pub use deform::{BoneDeform, deformers_into};
+pub use memory::SolveMemoryError;
 pub use frame_rule::{BoneFrame, PairBlend, hinge_is_hyperextended};
 pub(crate) use frame_rule::{FrameSolver, into_motion_space};
 pub use options::{BendTuning, SolveOptions};

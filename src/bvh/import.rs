@@ -11,7 +11,6 @@ use super::options::{ImportError, ImportOptions, Plane};
 use super::project::{figure_height, keys, plane_right, skeleton, tracks};
 use super::segments::{bones_from, merged, segments};
 use crate::format::RigFile;
-use crate::load::Limits;
 use crate::import::{ClipKeys, Limb, Limbs, RigDraft, Side, file_text, sole_below_joint, tube_art};
 
 /// What the import found and chose.
@@ -185,10 +184,10 @@ pub fn import(bvh: &Bvh, options: &ImportOptions) -> Result<Imported, ImportErro
 
 /// Frames of the clip written: the capture's span at `options.fps`, counted in f64 (a huge
 /// `Frame Time:` must not wrap) and refused before anything is allocated when the clip would
-/// be above the default rig [`Limits`] (its frames, or frames x bones), which the rig written
-/// must load within.
+/// be above [`ImportOptions::limits`] (its frames, or frames x bones), which the rig
+/// written must load within.
 fn resampled_frames(bvh: &Bvh, options: &ImportOptions, bones: usize) -> Result<usize, ImportError> {
-    let limits = Limits::default();
+    let limits = &options.limits;
     let span = (bvh.frames() - 1 - options.first_frame) as f64 * f64::from(bvh.frame_time());
     let frames = (span * f64::from(options.fps) + 1e-3).floor() + 1.0;
     let max = (f64::from(limits.max_frames)).min((limits.max_bone_frames / bones.max(1) as u64) as f64);

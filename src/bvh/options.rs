@@ -1,16 +1,19 @@
 //! What a BVH import is asked for: the plane to draw in, the frame rate, the scale, where to
 //! start and whether to level the floor; and why it can refuse.
 
+use crate::load::Limits;
+
 /// The plane a capture is drawn in. The capture's up is +Y (as in CMU and Mixamo files).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum Plane {
     /// The side view: forward (+Z, the CMU walks' direction of travel) drawn as +x, up as +y.
-    #[default]
     Sagittal,
     /// The front view: +X (the character's left, when it faces +Z) drawn as +x, up as +y.
     Frontal,
     /// The side view about the principal horizontal direction of the root's travel, drawn
-    /// toward +x; +Z when the root barely travels.
+    /// toward +x; +Z when the root barely travels. The default: a capture that walks along
+    /// X comes out as a side view too, where `Sagittal` would draw it from the front.
+    #[default]
     Auto,
 }
 
@@ -36,17 +39,22 @@ pub struct ImportOptions {
     /// by a little (a capture whose up axis is not square to its floor makes a walk climb
     /// or sink as it travels). Default `true`.
     pub level_floor: bool,
+    /// The limits the rig written must load within: a capture whose resampled clip would
+    /// have more frames, or frames x bones, than these allow is refused (naming its
+    /// `Frame Time:` line) before anything is allocated. Default [`Limits::default`].
+    pub limits: Limits,
 }
 
 impl Default for ImportOptions {
     fn default() -> Self {
         ImportOptions {
-            plane: Plane::Sagittal,
+            plane: Plane::Auto,
             fps: 24.0,
             scale: 1.0,
             first_frame: 0,
             name: None,
             level_floor: true,
+            limits: Limits::default(),
         }
     }
 }

@@ -22,7 +22,26 @@ pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
     } else {
         input::read_file(path, "a toonbend/1 JSON file")?
     };
-    Rig::from_slice(&bytes, &input::limits()).map_err(|e| bad_input(e.in_file(&shown)))
+    Rig::from_slice(&bytes, &input::limits()).map_err(|e| {
+        let mut message = e.in_file(&shown);
+        if let toonbend::RigError::Limit(l) = &e
+            && !l.file_may_raise
+            && !l.ceiling
+            && !matches!(l.limit, "max_file_bytes" | "max_json_depth")
+        {
+            message.push_str(&format!(
+                " without --allow-file-limits (with it, \"limits\": {{\"{}\": N}} in the file raises it)",
+                l.limit
+            ));
+        }
+        bad_input(message)
+    })
+}
+
+/// Solves `clip` of `rig` (read from `file`), a failure to reserve its memory refused as bad
+/// input naming the file and its limits.
+pub fn solve(rig: &Rig, file: &Path, clip: ClipId, options: &SolveOptions) -> anyhow::Result<toonbend::ClipBends> {
+    toonbend::ClipBends::try_solve(rig, clip, options).map_err(|e| bad_input(format!("{}: {e}", file.display())))
 }
 
 /// The clip named, or the rig's first.

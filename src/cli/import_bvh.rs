@@ -1,6 +1,5 @@
 //! `import-bvh`: a BVH motion capture projected onto a plane, written as a `toonbend/1` rig.
 
-use anyhow::Context;
 use std::io::Write as _;
 use std::path::PathBuf;
 
@@ -9,7 +8,7 @@ use toonbend::bvh::{Bvh, ImportOptions, Plane, import};
 
 use super::common::words;
 use super::fault::bad_input;
-use super::input::{limits, read_text};
+use super::input::{limits, own_limits, read_text};
 use super::output::{check_output, write_file};
 
 /// `toonbend import-bvh FILE.bvh -o RIG.json`.
@@ -21,8 +20,9 @@ pub struct ImportBvhArgs {
     #[arg(short, long, value_name = "RIG.json")]
     output: PathBuf,
     /// The plane to draw in: `sagittal` (side view: +Z forward, +Y up), `frontal` (front
-    /// view: +X across), or `auto` (the side view about the root's direction of travel).
-    #[arg(long, default_value = "sagittal", value_parser = words::<Plane>())]
+    /// view: +X across), or `auto` (the default: the side view about the root's direction of
+    /// travel, +Z when it barely travels).
+    #[arg(long, default_value = "auto", value_parser = words::<Plane>())]
     plane: Plane,
     /// Frames per second of the clip written (the capture is resampled).
     #[arg(long, default_value_t = 24.0, value_name = "N")]
@@ -55,12 +55,19 @@ pub fn import_bvh(a: &ImportBvhArgs) -> anyhow::Result<()> {
         first_frame: a.first_frame,
         name: a.bvh.file_stem().map(|s| s.to_string_lossy().into_owned()),
         level_floor: !a.keep_tilt,
+        limits: limits(),
     };
     let imported = import(&bvh, &options).map_err(|e| bad_input(format!("{shown}: {e}")))?;
     let json = imported.to_json();
-    // The rig written must load: checked before anything is written.
-    Rig::from_json_with_limits(&json, &limits())
-        .context("the imported rig does not validate (a fault of the importer)")?;
+    // The rig written must load (within the limits the importer raised in it, as a long
+    // capture needs): checked before anything is written. A capture whose numbers make a rig
+    // out of range (an offset of 1e30) is refused as the bad input it is.
+    Rig::from_json_with_limits(&json, &own_limits()).map_err(|e| {
+        bad_input(format!(
+            "{shown}: the capture makes a rig that does not load ({}); check its OFFSET and channel values",
+            e.to_string().lines().next().unwrap_or_default()
+        ))
+    })?;
     write_file(&a.output, json.as_bytes(), a.force)?;
 
     let r = &imported.report;

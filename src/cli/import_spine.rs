@@ -9,7 +9,7 @@ use toonbend::import::LimbSpec;
 use toonbend::spine::{Constraints, SpineImportOptions, import, read_skeleton};
 
 use super::fault::bad_input;
-use super::input::{limits, read_text};
+use super::input::{own_limits, read_text};
 use super::output::{check_output, write_file};
 
 /// `toonbend import-spine SKELETON.json -o RIG.json`.
@@ -59,8 +59,9 @@ pub fn import_spine(a: &ImportSpineArgs) -> anyhow::Result<()> {
     };
     let imported = import(&skeleton, &options).map_err(|e| bad_input(format!("{shown}: {e}")))?;
     let json = imported.to_json();
-    // The rig written must load: checked before anything is written.
-    Rig::from_json_with_limits(&json, &limits())
+    // The rig written must load (within the limits the importer raised in it): checked
+    // before anything is written.
+    Rig::from_json_with_limits(&json, &own_limits())
         .context("the imported rig does not validate (a fault of the importer)")?;
     write_file(&a.output, json.as_bytes(), a.force)?;
 

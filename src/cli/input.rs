@@ -24,6 +24,15 @@ pub fn limits() -> Limits {
     LIMITS.get().copied().unwrap_or_default()
 }
 
+/// The limits a rig this command has just written (an import) is checked with: a long capture
+/// raises its own limits in the file, and this reader trusts its own files.
+pub fn own_limits() -> Limits {
+    Limits {
+        file_may_raise: true,
+        ..limits()
+    }
+}
+
 /// The bytes of the regular file `path`, at most `max_file_bytes` of them, read without
 /// trusting its size. `what` says what the file should be ("a BVH file").
 pub fn read_file(path: &Path, what: &str) -> anyhow::Result<Vec<u8>> {

@@ -7,7 +7,7 @@ use anyhow::Context as _;
 
 use toonbend::{BendKind, BendStats, BoneFrame, ClipBends};
 
-use super::common::{BendFlags, choose_clip, load_rig};
+use super::common::{BendFlags, choose_clip, load_rig, solve};
 
 /// `toonbend validate RIG`.
 #[derive(Debug, clap::Args)]
@@ -79,7 +79,7 @@ pub fn inspect(a: &InspectArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
     let options = a.bend.options()?;
-    let bends = ClipBends::solve(&rig, clip, &options);
+    let bends = solve(&rig, &a.rig, clip, &options)?;
     // Rows are written as they are made: a long clip of a large rig has millions.
     let mut out = BufWriter::new(std::io::stdout().lock());
     if a.summary {

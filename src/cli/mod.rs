@@ -30,7 +30,8 @@ Exit codes:
      and column, or a JSON path such as bones[3].length - and what was expected)
   1  any other failure: a file that exists but cannot be read or written
 Errors go to stderr, one line each. The limits and every message are listed in docs/errors.md;
-a file raises its own limits with \"limits\": {\"max_frames\": N, ...}.
+a file raises its own limits with \"limits\": {\"max_frames\": N, ...} when run with
+--allow-file-limits (up to the hard ceilings; without the flag a file may only lower them).
 
 RIG is a toonbend/1 JSON file, or `builtin:walker` for the example character.";
 
@@ -43,6 +44,11 @@ pub struct Cli {
     /// Largest rig file read, in MiB (default 64).
     #[arg(long, global = true, value_name = "MB", value_parser = clap::value_parser!(u64).range(1..=1 << 20))]
     max_file_mb: Option<u64>,
+    /// Let a rig's own "limits" raise the limits above their defaults (up to the hard
+    /// ceilings of docs/errors.md): without it a file may only lower them, as a rig from
+    /// a stranger could otherwise ask for any amount of memory and time.
+    #[arg(long, global = true)]
+    allow_file_limits: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -80,6 +86,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     if let Some(mb) = cli.max_file_mb {
         limits.max_file_bytes = mb << 20;
     }
+    limits.file_may_raise = cli.allow_file_limits;
     input::set_limits(limits);
     match cli.command {
         Command::Validate(a) => inspect::validate(&a),

@@ -276,6 +276,9 @@ pub struct LimitExceeded {
     pub path: String,
     /// Whether the file's `"limits"` object may raise this limit.
     pub file_may_raise: bool,
+    /// Whether the file's `"limits"` asks for more than the hard ceiling
+    /// ([`Limits::CEILING`](crate::Limits::CEILING)) allows: `found` is what it asks for.
+    pub ceiling: bool,
 }
 
 impl LimitExceeded {
@@ -314,6 +317,17 @@ impl LimitExceeded {
 
 impl fmt::Display for LimitExceeded {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.ceiling {
+            return write!(
+                f,
+                "{}{} asks for more {} than the hard ceiling of {} that no file may raise {} past",
+                at(&self.path),
+                self.found,
+                self.what(),
+                self.max,
+                self.limit
+            );
+        }
         write!(
             f,
             "{}{} {}, above the limit {} = {}; {}",
@@ -352,6 +366,7 @@ mod tests {
             found: 11,
             path: "clips.walk.frames".into(),
             file_may_raise: true,
+            ceiling: false,
         };
         let s = e.to_string();
         assert!(
@@ -363,5 +378,10 @@ mod tests {
         assert!(e.to_string().contains("does not let a file raise"));
         e.limit = "max_file_bytes";
         assert!(e.to_string().contains("--max-file-mb"));
+        e.limit = "max_frames";
+        e.ceiling = true;
+        e.path = "limits.max_frames".into();
+        let s = e.to_string();
+        assert!(s.starts_with("limits.max_frames: 11 asks for more frames than the hard ceiling of 10"), "{s}");
     }
 }

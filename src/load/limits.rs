@@ -37,6 +37,26 @@ pub struct Limits {
     pub file_may_raise: bool,
 }
 
+impl Limits {
+    /// The hard ceilings: no file's `"limits"` may ask for more than these, whatever the
+    /// caller allows (a file asking for more is refused, naming `limits.NAME`). Each keeps the
+    /// work it bounds within a few gigabytes at worst: 20 000 000 frames x bones is about 1 GB
+    /// of solved bends. The caller's own [`Limits`] are not capped by them.
+    pub const CEILING: Limits = Limits {
+        max_file_bytes: u64::MAX,
+        max_json_depth: usize::MAX,
+        max_bones: u16::MAX as usize,
+        max_strokes: 100_000,
+        max_clips: u16::MAX as usize,
+        max_keys: 10_000_000,
+        max_frames: 1_000_000,
+        max_bone_frames: 20_000_000,
+        max_path_segments: 100_000,
+        max_depth: 256,
+        file_may_raise: true,
+    };
+}
+
 impl Default for Limits {
     fn default() -> Self {
         Limits {
@@ -56,30 +76,63 @@ impl Default for Limits {
 }
 
 /// The limits in force for a file: the caller's, changed by the file's own `"limits"`.
-pub(super) fn effective(file: Option<&LimitsFile>, base: &Limits) -> Limits {
+///
+/// # Errors
+/// A [`RigError::Limit`] at `limits.NAME` for a value above [`Limits::CEILING`].
+pub(super) fn effective(file: Option<&LimitsFile>, base: &Limits) -> Result<Limits, RigError> {
     let mut l = *base;
     if let Some(f) = file {
-        fn pick<T: Ord + Copy>(file: Option<T>, base: T, may_raise: bool) -> T {
-            match file {
-                Some(v) if may_raise => v,
-                Some(v) => v.min(base),
-                None => base,
-            }
-        }
+        let c = Limits::CEILING;
         let r = base.file_may_raise;
-        l.max_bones = pick(f.max_bones, l.max_bones, r);
-        l.max_strokes = pick(f.max_strokes, l.max_strokes, r);
-        l.max_clips = pick(f.max_clips, l.max_clips, r);
-        l.max_keys = pick(f.max_keys, l.max_keys, r);
-        l.max_frames = pick(f.max_frames, l.max_frames, r);
-        l.max_bone_frames = pick(f.max_bone_frames, l.max_bone_frames, r);
-        l.max_path_segments = pick(f.max_path_segments, l.max_path_segments, r);
-        l.max_depth = pick(f.max_depth, l.max_depth, r);
+        l.max_bones = pick(f.max_bones, l.max_bones, c.max_bones, "max_bones", r)?;
+        l.max_strokes = pick(f.max_strokes, l.max_strokes, c.max_strokes, "max_strokes", r)?;
+        l.max_clips = pick(f.max_clips, l.max_clips, c.max_clips, "max_clips", r)?;
+        l.max_keys = pick(f.max_keys, l.max_keys, c.max_keys, "max_keys", r)?;
+        l.max_frames = pick(f.max_frames, l.max_frames, c.max_frames, "max_frames", r)?;
+        l.max_bone_frames = pick(
+            f.max_bone_frames,
+            l.max_bone_frames,
+            c.max_bone_frames,
+            "max_bone_frames",
+            r,
+        )?;
+        l.max_path_segments = pick(
+            f.max_path_segments,
+            l.max_path_segments,
+            c.max_path_segments,
+            "max_path_segments",
+            r,
+        )?;
+        l.max_depth = pick(f.max_depth, l.max_depth, c.max_depth, "max_depth", r)?;
     }
     // Bone and clip indices are 16-bit.
     l.max_bones = l.max_bones.min(u16::MAX as usize);
     l.max_clips = l.max_clips.min(u16::MAX as usize);
-    l
+    Ok(l)
+}
+
+/// One limit in force: the file's value if it may raise it (never above the ceiling), else
+/// the lower of the file's and the caller's.
+fn pick<T: Ord + Copy + TryInto<u64>>(
+    file: Option<T>,
+    base: T,
+    ceiling: T,
+    limit: &'static str,
+    may_raise: bool,
+) -> Result<T, RigError> {
+    match file {
+        Some(v) if v > ceiling => Err(RigError::Limit(LimitExceeded {
+            limit,
+            max: ceiling.try_into().unwrap_or(u64::MAX),
+            found: v.try_into().unwrap_or(u64::MAX),
+            path: format!("limits.{limit}"),
+            file_may_raise: false,
+            ceiling: true,
+        })),
+        Some(v) if may_raise => Ok(v),
+        Some(v) => Ok(v.min(base)),
+        None => Ok(base),
+    }
 }
 
 pub(super) fn exceeded(
@@ -96,6 +149,7 @@ pub(super) fn exceeded(
             found,
             path: path.into(),
             file_may_raise: limits.file_may_raise,
+            ceiling: false,
         }))
     } else {
         Ok(())

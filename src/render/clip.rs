@@ -39,7 +39,7 @@ impl<'r> ClipRenderer<'r> {
     /// Solves `clip` of `rig` with `options` and frames it for `settings`.
     ///
     /// # Errors
-    /// [`RenderError`] for settings out of range.
+    /// [`RenderError`] for settings out of range, or a solve whose memory cannot be reserved.
     pub fn new(
         rig: &'r Rig,
         clip: ClipId,
@@ -48,7 +48,7 @@ impl<'r> ClipRenderer<'r> {
     ) -> Result<ClipRenderer<'r>, RenderError> {
         settings.check()?;
         let prepared = PreparedRig::new(rig);
-        let bends = ClipBends::solve(rig, clip, options);
+        let bends = ClipBends::try_solve(rig, clip, options)?;
         // The camera is surveyed on one solve whatever the options, so that rows drawn with
         // different options line up: the paper's (its smoothing, rigid end art), on which
         // every frame was framed before the steady smoothing became the default.
@@ -57,7 +57,11 @@ impl<'r> ClipRenderer<'r> {
             follow_ends: false,
             ..SolveOptions::default()
         };
-        let own = (*options != survey).then(|| ClipBends::solve(rig, clip, &survey));
+        let own = if *options == survey {
+            None
+        } else {
+            Some(ClipBends::try_solve(rig, clip, &survey)?)
+        };
         let own = own.as_ref().unwrap_or(&bends);
         let (camera, stage) = Camera::survey(rig, clip, &prepared, own, settings);
         Ok(ClipRenderer {

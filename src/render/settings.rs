@@ -16,6 +16,9 @@ pub const MAX_LOOPED_FRAME: usize = 1 << 24;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum RenderError {
+    /// The memory of the clip's solve could not be reserved.
+    #[error(transparent)]
+    Memory(#[from] crate::solve::SolveMemoryError),
     /// The canvas size is zero or too large.
     #[error("canvas size {width}x{height} is not allowed: {why}")]
     BadSize {

@@ -9,6 +9,7 @@ use crate::smoothing::Smoothing;
 use super::deform::{BoneDeform, deformers_into};
 use super::frame_rule::BoneFrame;
 use super::frame_rule::{FrameSolver, into_motion_space};
+use super::memory::{SolveMemoryError, filled};
 use super::options::SolveOptions;
 use super::shape::Shaping;
 use super::steady;
@@ -31,8 +32,21 @@ impl ClipBends {
     /// also each bendable bone's end joint and parts on each frame): the loader bounds
     /// frames x bones of every clip by [`Limits::max_bone_frames`](crate::Limits), so any
     /// loaded rig solves within it. Every bend is finite and at most [`bend::MAX_BEND`].
+    ///
+    /// # Panics
+    /// When the memory cannot be reserved: a rig loaded within the default
+    /// [`Limits`](crate::Limits) needs at most a few hundred megabytes; for a rig with raised
+    /// limits, [`ClipBends::try_solve`] returns the failure instead.
     #[must_use]
     pub fn solve(rig: &Rig, clip: ClipId, options: &SolveOptions) -> ClipBends {
+        Self::try_solve(rig, clip, options).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// [`ClipBends::solve`], with the memory for its frames x bones reserved fallibly.
+    ///
+    /// # Errors
+    /// A [`SolveMemoryError`] when the memory cannot be reserved.
+    pub fn try_solve(rig: &Rig, clip: ClipId, options: &SolveOptions) -> Result<ClipBends, SolveMemoryError> {
         let c = rig.clip(clip);
         let frames = c.frames() as usize;
         let looping = c.looping();
@@ -41,12 +55,12 @@ impl ClipBends {
         let nb = solver.bones().len();
 
         // frames x bendable bones is within the rig's `max_bone_frames`, checked on loading.
-        let mut data = vec![BoneFrame::STILL; frames * nb];
+        let mut data = filled(BoneFrame::STILL, frames.saturating_mul(nb))?;
         let smoothing = options.smoothing.unwrap_or(rig.global_bend().smoothing);
         if let Smoothing::Steady(s) = smoothing {
             // Smoothed as it is solved: its filters act before the frame rule and between the
             // bones of a hinge, not on each bone's finished series.
-            steady::solve_clip(rig, clip, space, &solver, s, options.causal, &mut data);
+            steady::solve_clip(rig, clip, space, &solver, s, options.causal, &mut data)?;
         } else {
             solve_frames(rig, clip, space, &solver, options.causal, &mut data);
         }
@@ -59,8 +73,8 @@ impl ClipBends {
             }
         }
         if !matches!(smoothing, Smoothing::Steady(_)) {
-            let mut series = vec![0.0f32; frames];
-            let mut smoothed = vec![0.0f32; frames];
+            let mut series = filled(0.0f32, frames)?;
+            let mut smoothed = filled(0.0f32, frames)?;
             for k in 0..nb {
                 for t in 0..frames {
                     series[t] = data[t * nb + k].bend;
@@ -96,14 +110,14 @@ impl ClipBends {
                 cell.bend.clamp(-bend::MAX_BEND, bend::MAX_BEND)
             };
         }
-        ClipBends {
+        Ok(ClipBends {
             clip,
             frames,
             bones,
             column: solver.column().to_vec(),
             data,
             shaping: Shaping::of(options),
-        }
+        })
     }
 
     /// The shapes beyond the paper's arcs that [`ClipBends::deformers_into`] applies.

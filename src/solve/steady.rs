@@ -15,6 +15,7 @@ use crate::anim::{self, Pose};
 use crate::rig2d::{ClipId, MotionSpace, Rig};
 use crate::smoothing::steady::{self, MotionFollower, Steady};
 
+use super::memory::{SolveMemoryError, filled};
 use super::frame_rule::{BoneFrame, FrameParts, FrameSolver, PairBlend, into_motion_space};
 
 /// Each bone's target on one frame: its own bend, bent toward its hinge's pair bend by the
@@ -186,7 +187,7 @@ pub(super) fn solve_clip(
     steady: Steady,
     causal: bool,
     data: &mut [BoneFrame],
-) {
+) -> Result<(), SolveMemoryError> {
     let c = rig.clip(clip);
     let (frames, looping, fps) = (c.frames() as i64, c.looping(), rig.fps());
     let nb = solver.bones().len();
@@ -210,7 +211,7 @@ pub(super) fn solve_clip(
             }
             std::mem::swap(&mut now, &mut before);
         }
-        return;
+        return Ok(());
     }
 
     // The end joints of every frame the windows reach: a looping clip's run on into the
@@ -218,7 +219,7 @@ pub(super) fn solve_clip(
     let radius = (3.0 * steady.sigma).ceil().max(0.0) as i64;
     let pad = if looping { radius + 1 } else { 0 };
     let span = frames + 2 * pad;
-    let mut ends = vec![Vec2::ZERO; span as usize * nb];
+    let mut ends = filled(Vec2::ZERO, span as usize * nb)?;
     for i in 0..span {
         sample(i - pad, &mut now);
         for (k, &b) in solver.bones().iter().enumerate() {
@@ -229,7 +230,7 @@ pub(super) fn solve_clip(
     // A step from frame i to i + 1, where the clip has both.
     let has_step = |i: i64| i + 1 + pad < span && i + pad >= 0 && (looping || (0..frames - 1).contains(&i));
 
-    let mut parts = vec![FrameParts::STILL; frames as usize * nb];
+    let mut parts = filled(FrameParts::STILL, frames as usize * nb)?;
     let mut motion = vec![Vec2::ZERO; nb];
     for t in 0..frames {
         sample(t, &mut now);
@@ -248,7 +249,7 @@ pub(super) fn solve_clip(
 
     // Pair weights over the frames, spread in time; then the targets, guarded.
     let n = frames as usize;
-    let mut weights = vec![0.0; n * nb];
+    let mut weights = filled(0.0, n * nb)?;
     let (mut series, mut spread) = (vec![0.0; n], vec![0.0; n]);
     for k in 0..nb {
         if parts[k].pair.is_none() {
@@ -262,7 +263,7 @@ pub(super) fn solve_clip(
             weights[t * nb + k] = spread[t];
         }
     }
-    let mut bends = vec![0.0; n * nb];
+    let mut bends = filled(0.0, n * nb)?;
     for t in 0..n {
         let at = t * nb;
         targets(
@@ -290,4 +291,5 @@ pub(super) fn solve_clip(
             &mut data[r],
         );
     }
+    Ok(())
 }
