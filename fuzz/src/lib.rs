@@ -138,7 +138,7 @@ fn check_bends(rig: &Rig, bends: &ClipBends) {
             }
             assert!(cell.bend.abs() <= MAX_BEND, "{cell:?}");
         }
-        let stats = toonbend::BendStats::of(&bends.series(b), true);
+        let stats = toonbend::BendStats::of(&bends.series(b), true, rig.fps());
         assert!(stats.mean_abs.is_finite() && stats.max_jump.is_finite());
     }
 }

@@ -120,6 +120,24 @@ pub enum Problem {
         /// The value as read.
         value: f64,
     },
+    /// A stroke on bones that bend reaches too far from them for the bend to draw it in
+    /// bounded time: the arc mapping stretches its art by the art's distance over the bones'
+    /// length, and the flattening follows that stretch.
+    #[error(
+        "the path reaches {reach} units from its bones, {ratio:.0} times the {chain} units of the bones it \
+         bends on; art on bones that bend may reach at most max_art_reach = {max} times their length \
+         (draw it on a longer bone, or on one that does not bend)"
+    )]
+    ArtReach {
+        /// The farthest coordinate of the path (and its width), in the stroke's local frame.
+        reach: f64,
+        /// The setup length of the stroke's bones.
+        chain: f64,
+        /// `reach / chain`.
+        ratio: f64,
+        /// The limit.
+        max: u32,
+    },
     /// Two bones (or strokes) share a name.
     #[error("duplicate {what} name \"{name}\" (first at {first})")]
     DuplicateName {

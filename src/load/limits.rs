@@ -32,6 +32,13 @@ pub struct Limits {
     pub max_path_segments: usize,
     /// Deepest bone hierarchy (a root has depth 1). Default 64.
     pub max_depth: usize,
+    /// How far a stroke on bones that bend may reach from them, in lengths of those bones:
+    /// every coordinate of its path (and its half width and ink) at most this many times the
+    /// bones' total setup length. Default 32. The geometry's work budget: the bend stretches
+    /// art by its distance over the bone's length, and the flattening subdivides to follow, so
+    /// a shape far larger than its bone (1e6 units on a 36-unit bone) would cost seconds and
+    /// gigabytes a frame. Only the caller sets it (a file cannot).
+    pub max_art_reach: u32,
     /// Whether a file's `"limits"` may raise these (`true` by default). When `false` a file
     /// may only lower them.
     pub file_may_raise: bool,
@@ -53,6 +60,7 @@ impl Limits {
         max_bone_frames: 20_000_000,
         max_path_segments: 100_000,
         max_depth: 256,
+        max_art_reach: u32::MAX,
         file_may_raise: true,
     };
 }
@@ -70,6 +78,7 @@ impl Default for Limits {
             max_bone_frames: 4_000_000,
             max_path_segments: 10_000,
             max_depth: 64,
+            max_art_reach: 32,
             file_may_raise: true,
         }
     }

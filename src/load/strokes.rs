@@ -93,6 +93,23 @@ pub(super) fn convert_strokes(
         let fill = colour(issues, format!("{at}.fill"), &s.fill);
         let ink = colour(issues, format!("{at}.ink"), &s.ink);
         let parsed = read_path(issues, &format!("{at}.path"), &s.path, limits.max_path_segments);
+        if ids.iter().any(|b| bones[b.index()].bend.is_some()) {
+            let chain: f64 = ids.iter().map(|b| f64::from(bones[b.index()].length)).sum();
+            let margin = f64::from(0.5 * width[0].max(width[1]) + s.ink_width);
+            let reach = path_reach(&parsed) + margin;
+            let max = limits.max_art_reach;
+            if reach > f64::from(max) * chain {
+                issues.push(
+                    format!("{at}.path"),
+                    Problem::ArtReach {
+                        reach,
+                        chain,
+                        ratio: reach / chain,
+                        max,
+                    },
+                );
+            }
+        }
         out.push(Stroke {
             name: s.name.clone(),
             bones: ids,
@@ -108,6 +125,30 @@ pub(super) fn convert_strokes(
     }
     issues.subject = None;
     out
+}
+
+/// The largest coordinate a path reaches, control points included (a Bezier curve lies in
+/// their hull) and an arc's diameter added to its end (radii too small to reach are scaled
+/// up to the chord, so the diameter is taken as at least the chord).
+fn path_reach(path: &StrokePath) -> f64 {
+    use crate::rig2d::path::PathSegment as S;
+    let far = |p: glam::DVec2| p.x.abs().max(p.y.abs());
+    let mut last = 0.0f64;
+    let mut reach = 0.0f64;
+    for seg in path.segments() {
+        let r = match *seg {
+            S::MoveTo(p) | S::LineTo(p) => far(p),
+            S::QuadTo(c, p) => far(c).max(far(p)),
+            S::CubicTo(c1, c2, p) => far(c1).max(far(c2)).max(far(p)),
+            S::ArcTo(a) => far(a.to) + 2.0 * a.radii.x.abs().max(a.radii.y.abs()).max(last + far(a.to)),
+            S::Close => 0.0,
+        };
+        if !matches!(seg, S::Close) {
+            last = r;
+        }
+        reach = reach.max(r);
+    }
+    reach
 }
 
 /// Reads SVG path data, pushing an issue (and giving an empty path) if it does not parse,
