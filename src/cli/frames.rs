@@ -13,6 +13,46 @@ pub fn thread_count(asked: Option<usize>) -> usize {
     asked.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
+/// Bytes one worker holds for a canvas of `pixels`: its RGBA pixmap and the renderer's
+/// scratch (masks and the supersampled layer), measured at about 1.7 times the pixmap.
+pub fn worker_bytes(pixels: u64) -> u64 {
+    pixels.saturating_mul(68) / 10
+}
+
+/// The workers of a render: as asked (or one a core), but no more than there are frames and
+/// [`MAX_THREADS_PER_CORE`] a core, and no more than fit `budget_mb` of pixel buffers, each
+/// worker holding [`worker_bytes`] and `held` bytes of finished frames waiting their turn.
+/// Workers asked for with `--threads` that do not fit are refused, naming `--max-memory-mb`;
+/// the default count shrinks to fit, and a request that does not fit one worker is refused.
+pub fn workers(asked: Option<usize>, frames: usize, pixels: u64, held: u64, budget_mb: u64) -> anyhow::Result<usize> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let most = (cores * MAX_THREADS_PER_CORE).min(frames.max(1));
+    let wanted = asked.unwrap_or(cores).min(most);
+    let budget = budget_mb.saturating_mul(1 << 20);
+    let cost = |n: usize| (n as u64).saturating_mul(worker_bytes(pixels).saturating_add(held));
+    let fit = (1..=wanted).rev().find(|&n| cost(n) <= budget);
+    let mb = |b: u64| b.div_ceil(1 << 20);
+    match fit {
+        Some(n) if asked.is_none() || n == wanted => Ok(n),
+        Some(n) => Err(super::fault::bad_input(format!(
+            "--threads {wanted}: the pixel buffers of {wanted} workers need about {} MiB, above the budget of \
+             {budget_mb} MiB; {n} fit (--threads {n}), or raise the budget with --max-memory-mb",
+            mb(cost(wanted))
+        ))),
+        None => Err(super::fault::bad_input(format!(
+            "--size: the pixel buffers of one worker need about {} MiB, above the budget of {budget_mb} MiB; \
+             draw smaller, or raise the budget with --max-memory-mb",
+            mb(cost(1))
+        ))),
+    }
+}
+
+/// Most workers a core: more only wait for their turn, each holding a canvas.
+pub const MAX_THREADS_PER_CORE: usize = 2;
+
+/// The default `--max-memory-mb`.
+pub const DEFAULT_MEMORY_MB: u64 = 4096;
+
 /// A pool of `threads` workers for one command.
 pub fn pool(threads: usize) -> anyhow::Result<rayon::ThreadPool> {
     rayon::ThreadPoolBuilder::new()

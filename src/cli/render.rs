@@ -13,7 +13,7 @@ use toonbend::render::{ClipRenderer, FrameWorker};
 
 use super::common::{choose_clip, load_rig};
 use super::fault::bad_input;
-use super::frames::{encode_frames, pool, thread_count, write_png_files};
+use super::frames::{DEFAULT_MEMORY_MB, encode_frames, pool, workers, write_png_files};
 use super::look::{LookArgs, frames_asked, progress_bar};
 use super::output::{
     FrameRange, PendingFile, atomic_write, check_extension, check_out_dir, check_output, create_out_dir,
@@ -47,9 +47,14 @@ pub struct RenderArgs {
     /// travelling on.
     #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     cycles: u32,
-    /// Worker threads (default: every core).
+    /// Worker threads (default: every core; never more than the frames, twice the cores, or
+    /// what fits --max-memory-mb).
     #[arg(long, value_name = "N", value_parser = parse_threads)]
     threads: Option<usize>,
+    /// The most memory the workers' pixel buffers may take, in MiB: a larger --size or more
+    /// --threads is refused (default 4096).
+    #[arg(long, value_name = "MB", default_value_t = DEFAULT_MEMORY_MB, value_parser = clap::value_parser!(u64).range(1..=1 << 24))]
+    max_memory_mb: u64,
     #[command(flatten)]
     png: PngArgs,
     /// Write into a directory that is not empty, replacing frames of the same name; replace
@@ -154,8 +159,15 @@ pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
         check_out_dir(out, a.force)?;
     }
     check_animations(a, &rig)?;
+    let pixels = u64::from(a.look.size.width) * u64::from(a.look.size.height);
+    // Animations hold two windows of four frames a worker, encoded (at most the RGBA).
+    let held = if a.apng.is_some() || a.gif.is_some() {
+        8 * 4 * pixels
+    } else {
+        0
+    };
+    let threads = workers(a.threads, range.last - range.first + 1, pixels, held, a.max_memory_mb)?;
     let renderer = look.renderer(&rig, &a.rig, clip)?;
-    let threads = thread_count(a.threads);
     let pool = pool(threads)?;
     if let Some(out) = &a.out {
         create_out_dir(out)?;
