@@ -179,11 +179,21 @@ pub fn compare(a: &CompareArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Most `--b-max` values of a sweep: a column each, and past this many the cells of a sheet
+/// of the default width are too narrow to show a bend.
+const MAX_SWEEP_VALUES: usize = 32;
+
 pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
     check_extension(&a.output, "png")?;
     check_output(&a.output, a.force)?;
     if a.b_max.is_empty() {
         return Err(bad_input("--b-max needs at least one value"));
+    }
+    if a.b_max.len() > MAX_SWEEP_VALUES {
+        return Err(bad_input(format!(
+            "--b-max: at most {MAX_SWEEP_VALUES} values (each is a column of the sheet), found {}",
+            a.b_max.len()
+        )));
     }
     let rig = load_rig(&a.rig)?;
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;

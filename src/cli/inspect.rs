@@ -45,6 +45,10 @@ enum Format {
 
 pub fn validate(a: &ValidateArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
+    // Every other command needs a clip to draw or solve: a rig that none of them can use is
+    // not valid for this program, though the library loads it (a realtime bender keys its
+    // own poses).
+    choose_clip(&rig, None, &a.rig)?;
     let frames: u64 = rig.clips().iter().map(|c| u64::from(c.frames())).sum();
     let mut out = std::io::stdout().lock();
     writeln!(

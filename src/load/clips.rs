@@ -28,6 +28,9 @@ pub(super) fn convert_clips(file: &RigFile, index: &BoneIndex<'_>, issues: &mut 
         for (bone, o) in &c.overrides.0 {
             let oat = format!("{at}.overrides.{bone}");
             if let Some(id) = index.lookup(bone, oat.as_str(), issues) {
+                if file.bones[id.index()].bend.is_none() {
+                    issues.push(oat.as_str(), Problem::OverrideNotBendable { bone: bone.clone() });
+                }
                 overrides.push((id, convert_override(issues, &oat, o, c.frames)));
             }
         }

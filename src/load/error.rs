@@ -194,6 +194,15 @@ pub enum Problem {
         /// The bone that should be its child.
         child: String,
     },
+    /// A bone with an empty name (nothing could name it: a parent, a stroke, a timeline).
+    #[error("a bone needs a name, found \"\"")]
+    EmptyName,
+    /// A clip's bend override on a bone that has no `bend`: it would do nothing.
+    #[error("bone \"{bone}\" cannot bend (it has no \"bend\"), so a bend override on it would do nothing")]
+    OverrideNotBendable {
+        /// The bone.
+        bone: String,
+    },
     /// A stroke names no bone.
     #[error("a stroke needs at least one bone")]
     NoBones,

@@ -103,6 +103,17 @@ fn convert_error(path: &str, e: &serde_json::Error) -> RigError {
                 e.column()
             ),
         },
+        // A fixed-size array with more items than it takes: serde_json says "trailing
+        // characters" there, as after the top-level object.
+        Category::Syntax if message == "trailing characters" && !path.is_empty() => RigError::Shape {
+            path: path.to_string(),
+            message: format!(
+                "too many numbers: expected {} (line {}, column {})",
+                array_items(path),
+                e.line(),
+                e.column()
+            ),
+        },
         Category::Syntax | Category::Eof | Category::Io => RigError::Syntax {
             line: e.line(),
             column: e.column(),
@@ -116,6 +127,20 @@ fn convert_error(path: &str, e: &serde_json::Error) -> RigError {
             path: path.to_string(),
             message: format!("{} (line {}, column {})", explain(&message), e.line(), e.column()),
         },
+    }
+}
+
+/// What a fixed-size array at `path` holds, in words.
+fn array_items(path: &str) -> &'static str {
+    let last = path.rsplit('.').next().unwrap_or(path);
+    if path.contains(".translate[") && last == "value" {
+        "2 numbers [x, y]"
+    } else if last.starts_with("curve") {
+        "4 numbers [cx1, cy1, cx2, cy2]"
+    } else if last.starts_with("width") {
+        "2 numbers [start, end]"
+    } else {
+        "fewer items in this array"
     }
 }
 

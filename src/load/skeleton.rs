@@ -130,6 +130,9 @@ pub(super) fn convert_bones(
     for (i, b) in file.bones.iter().enumerate() {
         let at = format!("bones[{i}]");
         issues.subject = Some(format!("bone \"{}\"", b.name));
+        if b.name.is_empty() {
+            issues.push(format!("{at}.name"), Problem::EmptyName);
+        }
         if let Some(&f) = first.get(b.name.as_str())
             && f < i
         {
