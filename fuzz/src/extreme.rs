@@ -43,6 +43,7 @@ impl<'a> Arbitrary<'a> for ExtremeRig {
         let mut bones = Vec::new();
         let mut bendable = Vec::new();
         let mut parents: Vec<Option<usize>> = Vec::new();
+        let mut lengths: Vec<f64> = Vec::new();
         for i in 0..n_bones {
             let parent = if i == 0 { None } else { Some(u.choose_index(i)?) };
             let bends = i > 0 && u.arbitrary::<bool>()?;
@@ -56,6 +57,7 @@ impl<'a> Arbitrary<'a> for ExtremeRig {
             if let Some(p) = parent {
                 bone["parent"] = json!(format!("b{p}"));
             }
+            lengths.push(bone["length"].as_f64().unwrap_or(1.0));
             if bends {
                 let mut bend = json!({
                     "front": if u.arbitrary::<bool>()? { 1 } else { -1 },
@@ -147,15 +149,24 @@ impl<'a> Arbitrary<'a> for ExtremeRig {
         }
         let smoothing = *u.choose(&["none", "paper", "gaussian", "spring"])?;
         let space = *u.choose(&["world", "root"])?;
+        // Art at the extremes of its range: ±1e6 on a bone that does not bend, and on one that
+        // does as far as max_art_reach lets it (32 bone lengths, width included).
         let strokes: Vec<Value> = (0..n_bones)
             .filter(|_| u.arbitrary::<bool>().unwrap_or(false))
             .map(|i| {
+                let far = if bendable.contains(&i) {
+                    let length = lengths[i];
+                    // Within the reach with the width's half and a rounding's room.
+                    (16.0 * length).min(1e6)
+                } else {
+                    1e6
+                };
                 json!({
                     "name": format!("s{i}"),
                     "bones": [format!("b{i}")],
                     "kind": "limb",
-                    "path": "M0,0 L1e6,-1e6 C0,0 1,1 -1e6,1e6",
-                    "width": [1e-30, 1e6],
+                    "path": format!("M0,0 L{far:e},{:e} C0,0 1e-30,1e-30 {:e},{far:e}", -far, -far),
+                    "width": [1e-30, far],
                 })
             })
             .collect();

@@ -81,7 +81,7 @@ pub unsafe extern "C" fn toonbend_solve(
         ffi::given(out, "out")?;
         let options = words.solve_options()?;
         let clip = rig::clip_at(&r.rig, clip)?;
-        let solved = SolvedClip::new(r.rig.clone(), clip, &options);
+        let solved = SolvedClip::new(r.rig.clone(), clip, &options)?;
         // SAFETY: as above.
         unsafe { ffi::hand_out(out, ToonbendBends { solved }) }
     })

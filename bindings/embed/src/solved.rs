@@ -16,11 +16,16 @@ pub struct SolvedClip {
 }
 
 impl SolvedClip {
-    /// Solves `clip` of `rig` with `options` ([`ClipBends::solve`]).
-    #[must_use]
-    pub fn new(rig: Arc<Rig>, clip: ClipId, options: &SolveOptions) -> SolvedClip {
-        let bends = ClipBends::solve(&rig, clip, options);
-        SolvedClip { rig, bends }
+    /// Solves `clip` of `rig` with `options` ([`ClipBends::try_solve`]).
+    ///
+    /// # Errors
+    /// [`ErrorKind::Rig`](crate::ErrorKind::Rig) when the solve's memory (frames x bones of
+    /// a rig that raised its limits) cannot be reserved: an error, not an abort across the
+    /// boundary.
+    pub fn new(rig: Arc<Rig>, clip: ClipId, options: &SolveOptions) -> Result<SolvedClip> {
+        let bends = ClipBends::try_solve(&rig, clip, options)
+            .map_err(|e| Error::new(crate::ErrorKind::Rig, e.to_string()))?;
+        Ok(SolvedClip { rig, bends })
     }
 
     /// The library's bends.
