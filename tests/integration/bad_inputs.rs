@@ -3,6 +3,10 @@
 //! subcommand of [`SUBCOMMANDS`], which must exit with 2, write the expected fragments to
 //! stderr with the file named, print nothing to stdout, write no file, and not panic.
 //!
+//! The corpus holds the other inputs a user gives too: `NAME.bvh`, a motion capture, runs
+//! through `import-bvh`, and `NAME.table`, a curve table, through `inspect GOOD_RIG --curve
+//! table:NAME.table`; their errors name that file.
+//!
 //! `NAME.expect` holds one fragment a line (each must appear in stderr), and settings:
 //! - `@commands inspect render`: run only these subcommands (default: every subcommand that
 //!   reads a rig). A case for a subcommand not in the table yet is skipped with a note. An
@@ -48,7 +52,21 @@ const SUBCOMMANDS: &[Subcommand] = &[
         args: &["import-spine", "{rig}", "-o", "{out}"],
         reads_rigs: false,
     },
+    Subcommand {
+        name: "import-bvh",
+        args: &["import-bvh", "{rig}", "-o", "{out}"],
+        reads_rigs: false,
+    },
+    Subcommand {
+        name: "curve-table",
+        args: &["inspect", "{good}", "--curve", "table:{rig}"],
+        reads_rigs: false,
+    },
 ];
+
+/// What a case's file is, by its extension: a rig, a capture or a curve table, and the
+/// subcommands that read it when its `.expect` names none.
+const KINDS: &[(&str, Option<&str>)] = &[("json", None), ("bvh", Some("import-bvh")), ("table", Some("curve-table"))];
 
 const BIN: &str = env!("CARGO_BIN_EXE_toonbend");
 
@@ -69,9 +87,12 @@ fn corpus() -> Vec<Case> {
         .collect();
     entries.sort();
     for path in entries {
-        if path.extension().is_none_or(|e| e != "json") {
+        let Some(&(_, reader)) = KINDS
+            .iter()
+            .find(|(ext, _)| path.extension().is_some_and(|e| e == *ext))
+        else {
             continue;
-        }
+        };
         let name = path.file_stem().unwrap().to_string_lossy().into_owned();
         let expect_path = path.with_extension("expect");
         let expect = std::fs::read_to_string(&expect_path)
@@ -80,7 +101,7 @@ fn corpus() -> Vec<Case> {
             name,
             rig: path,
             fragments: Vec::new(),
-            commands: None,
+            commands: reader.map(|r| vec![r.to_string()]),
             args: Vec::new(),
         };
         for line in expect.lines().filter(|l| !l.trim().is_empty()) {
@@ -125,6 +146,12 @@ fn run(sub: &Subcommand, rig: &Path, extra: &[String], cwd: &Path) -> Output {
         .map(|a| match *a {
             "{rig}" => rig.as_os_str().to_owned(),
             "{out}" => out_dir.as_os_str().to_owned(),
+            "{good}" => root().join("tests/data/good_leg.json").into_os_string(),
+            "table:{rig}" => {
+                let mut flag = OsString::from("table:");
+                flag.push(rig.as_os_str());
+                flag
+            }
             other => other.into(),
         })
         .collect();

@@ -37,6 +37,8 @@ mod format_doc;
 mod framing;
 #[cfg(feature = "render")]
 mod golden;
+#[cfg(feature = "cli")]
+mod harden_input;
 mod hyper_blend;
 #[cfg(feature = "render")]
 mod joints;
