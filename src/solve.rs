@@ -22,9 +22,9 @@ mod steady;
 
 pub use clip::ClipBends;
 pub use deform::{BoneDeform, deformers_into};
-pub use memory::SolveMemoryError;
 pub use frame_rule::{BoneFrame, PairBlend, hinge_is_hyperextended};
 pub(crate) use frame_rule::{FrameSolver, into_motion_space};
+pub use memory::SolveMemoryError;
 pub use options::{BendTuning, SolveOptions};
 pub use shape::{
     SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends, turn_end_art,

@@ -191,7 +191,8 @@ fn resampled_frames(bvh: &Bvh, options: &ImportOptions, bones: usize) -> Result<
     let span = (bvh.frames() - 1 - options.first_frame) as f64 * f64::from(bvh.frame_time());
     let frames = (span * f64::from(options.fps) + 1e-3).floor() + 1.0;
     let max = (f64::from(limits.max_frames)).min((limits.max_bone_frames / bones.max(1) as u64) as f64);
-    if !(frames <= max) {
+    // NaN cannot come of finite inputs, but is refused too.
+    if frames.is_nan() || frames > max {
         return Err(ImportError::TooManyFrames {
             line: bvh.frame_time_line(),
             frame_time: bvh.frame_time(),

@@ -40,8 +40,14 @@ pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
 
 /// Solves `clip` of `rig` (read from `file`), a failure to reserve its memory refused as bad
 /// input naming the file and its limits.
-pub fn solve(rig: &Rig, file: &Path, clip: ClipId, options: &SolveOptions) -> anyhow::Result<toonbend::ClipBends> {
-    toonbend::ClipBends::try_solve(rig, clip, options).map_err(|e| bad_input(format!("{}: {e}", file.display())))
+pub fn solve(
+    rig: &Rig,
+    file: &Path,
+    clip: ClipId,
+    options: &SolveOptions,
+) -> anyhow::Result<toonbend::ClipBends> {
+    toonbend::ClipBends::try_solve(rig, clip, options)
+        .map_err(|e| bad_input(format!("{}: {e}", file.display())))
 }
 
 /// The clip named, or the rig's first.

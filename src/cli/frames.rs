@@ -24,7 +24,13 @@ pub fn worker_bytes(pixels: u64) -> u64 {
 /// worker holding [`worker_bytes`] and `held` bytes of finished frames waiting their turn.
 /// Workers asked for with `--threads` that do not fit are refused, naming `--max-memory-mb`;
 /// the default count shrinks to fit, and a request that does not fit one worker is refused.
-pub fn workers(asked: Option<usize>, frames: usize, pixels: u64, held: u64, budget_mb: u64) -> anyhow::Result<usize> {
+pub fn workers(
+    asked: Option<usize>,
+    frames: usize,
+    pixels: u64,
+    held: u64,
+    budget_mb: u64,
+) -> anyhow::Result<usize> {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let most = (cores * MAX_THREADS_PER_CORE).min(frames.max(1));
     let wanted = asked.unwrap_or(cores).min(most);

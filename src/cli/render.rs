@@ -166,7 +166,13 @@ pub fn render(a: &RenderArgs) -> anyhow::Result<()> {
     } else {
         0
     };
-    let threads = workers(a.threads, range.last - range.first + 1, pixels, held, a.max_memory_mb)?;
+    let threads = workers(
+        a.threads,
+        range.last - range.first + 1,
+        pixels,
+        held,
+        a.max_memory_mb,
+    )?;
     let renderer = look.renderer(&rig, &a.rig, clip)?;
     let pool = pool(threads)?;
     if let Some(out) = &a.out {

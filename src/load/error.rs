@@ -409,6 +409,9 @@ mod tests {
         e.ceiling = true;
         e.path = "limits.max_frames".into();
         let s = e.to_string();
-        assert!(s.starts_with("limits.max_frames: 11 asks for more frames than the hard ceiling of 10"), "{s}");
+        assert!(
+            s.starts_with("limits.max_frames: 11 asks for more frames than the hard ceiling of 10"),
+            "{s}"
+        );
     }
 }

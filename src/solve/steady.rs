@@ -15,8 +15,8 @@ use crate::anim::{self, Pose};
 use crate::rig2d::{ClipId, MotionSpace, Rig};
 use crate::smoothing::steady::{self, MotionFollower, Steady};
 
-use super::memory::{SolveMemoryError, filled};
 use super::frame_rule::{BoneFrame, FrameParts, FrameSolver, PairBlend, into_motion_space};
+use super::memory::{SolveMemoryError, filled};
 
 /// Each bone's target on one frame: its own bend, bent toward its hinge's pair bend by the
 /// pair's weight (the lower bone by its own hinge, then the parent by its child's).

@@ -66,7 +66,11 @@ const SUBCOMMANDS: &[Subcommand] = &[
 
 /// What a case's file is, by its extension: a rig, a capture or a curve table, and the
 /// subcommands that read it when its `.expect` names none.
-const KINDS: &[(&str, Option<&str>)] = &[("json", None), ("bvh", Some("import-bvh")), ("table", Some("curve-table"))];
+const KINDS: &[(&str, Option<&str>)] = &[
+    ("json", None),
+    ("bvh", Some("import-bvh")),
+    ("table", Some("curve-table")),
+];
 
 const BIN: &str = env!("CARGO_BIN_EXE_toonbend");
 

@@ -74,17 +74,34 @@ fn item4_a_file_raises_no_limit_past_its_hard_ceiling() {
     for args in [
         vec!["validate", s(&rig)],
         vec!["inspect", s(&rig), "--allow-file-limits"],
-        vec!["still", s(&rig), "--frame", "0", "-o", "x.png", "--allow-file-limits"],
+        vec![
+            "still",
+            s(&rig),
+            "--frame",
+            "0",
+            "-o",
+            "x.png",
+            "--allow-file-limits",
+        ],
     ] {
         let o = Command::new(BIN).args(&args).current_dir(&dir).output().unwrap();
-        refused(&o, &["top.json: limits.max_frames: 4294967295", "hard ceiling of 1000000"]);
+        refused(
+            &o,
+            &[
+                "top.json: limits.max_frames: 4294967295",
+                "hard ceiling of 1000000",
+            ],
+        );
     }
     assert!(!dir.join("x.png").exists());
     // The library refuses it too, whatever its caller allows.
     match Rig::from_json(LIMITS_AT_THEIR_TOP) {
         Err(RigError::Limit(l)) => {
             assert!(l.ceiling, "{l}");
-            assert_eq!((l.limit, l.max), ("max_frames", u64::from(Limits::CEILING.max_frames)));
+            assert_eq!(
+                (l.limit, l.max),
+                ("max_frames", u64::from(Limits::CEILING.max_frames))
+            );
         }
         other => panic!("{other:?}"),
     }
@@ -97,7 +114,10 @@ fn item4_file_raised_limits_need_allow_file_limits() {
     let o = toonbend(&["validate", s(&rig)]);
     refused(
         &o,
-        &["clips.c.frames: 150000 frames, above the limit max_frames = 100000", "--allow-file-limits"],
+        &[
+            "clips.c.frames: 150000 frames, above the limit max_frames = 100000",
+            "--allow-file-limits",
+        ],
     );
     let ok = toonbend(&["validate", s(&rig), "--allow-file-limits"]);
     assert!(ok.status.success(), "{}", stderr(&ok));
@@ -128,13 +148,18 @@ fn item5_a_huge_frame_time_is_refused_before_resampling() {
         assert_eq!(e.line, 18, "{ft}: {e}");
     }
     // An ordinary capture still imports.
-    let ok = import(&Bvh::parse(&two_frames("0.04")).unwrap(), &ImportOptions::default()).unwrap();
+    let ok = import(
+        &Bvh::parse(&two_frames("0.04")).unwrap(),
+        &ImportOptions::default(),
+    )
+    .unwrap();
     assert_eq!(ok.report.frames, 1);
 }
 
 /// `depth` joints, each inside the one before.
 fn nested(depth: usize) -> String {
-    let mut s = String::from("HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n");
+    let mut s =
+        String::from("HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n");
     for i in 0..depth {
         s += &format!(" JOINT j{i}\n {{\n OFFSET 0 -1 0\n CHANNELS 1 Zrotation\n");
     }
@@ -149,10 +174,7 @@ fn nested(depth: usize) -> String {
 #[test]
 fn item6_ten_thousand_nested_joints_are_refused_at_their_line() {
     let e = Bvh::parse(&nested(10_000)).unwrap_err();
-    assert!(
-        matches!(e.problem, BvhProblem::TooMany { max: 64, .. }),
-        "{e}"
-    );
+    assert!(matches!(e.problem, BvhProblem::TooMany { max: 64, .. }), "{e}");
     // The joint past the limit: the root's block opens on line 3, each joint takes 4 lines.
     assert_eq!(e.line, 2 + 3 + 4 * 63 + 1, "{e}");
     // As deep as a rig may be, the capture imports and the rig loads.
@@ -188,7 +210,11 @@ fn item7_art_far_larger_than_its_bending_bone_is_refused_at_load() {
         let o = Command::new(BIN).args(&args).current_dir(&dir).output().unwrap();
         refused(
             &o,
-            &["far.json: strokes[0].path (stroke \"s\")", "27778 times the 36 units", "max_art_reach = 32"],
+            &[
+                "far.json: strokes[0].path (stroke \"s\")",
+                "27778 times the 36 units",
+                "max_art_reach = 32",
+            ],
         );
     }
     assert!(!dir.join("x.png").exists());
@@ -205,13 +231,33 @@ fn item8_workers_and_canvas_stay_within_the_memory_budget() {
     let dir = scratch("harden-item8");
     let out = dir.join("frames");
     let big = toonbend(&[
-        "render", "builtin:walker", "--out", s(&out), "--size", "8192x8192", "--max-memory-mb", "100", "-q",
+        "render",
+        "builtin:walker",
+        "--out",
+        s(&out),
+        "--size",
+        "8192x8192",
+        "--max-memory-mb",
+        "100",
+        "-q",
     ]);
-    refused(&big, &["--size", "above the budget of 100 MiB", "--max-memory-mb"]);
+    refused(
+        &big,
+        &["--size", "above the budget of 100 MiB", "--max-memory-mb"],
+    );
     // One 4096 x 4096 worker needs about 109 MiB: two do not fit 150.
     let many = toonbend(&[
-        "render", "builtin:walker", "--out", s(&out), "--size", "4096x4096", "--threads", "2",
-        "--max-memory-mb", "150", "-q",
+        "render",
+        "builtin:walker",
+        "--out",
+        s(&out),
+        "--size",
+        "4096x4096",
+        "--threads",
+        "2",
+        "--max-memory-mb",
+        "150",
+        "-q",
     ]);
     refused(&many, &["--threads 2", "1 fit (--threads 1)", "--max-memory-mb"]);
     assert!(!out.exists(), "nothing is written before the check");
@@ -230,9 +276,23 @@ fn item9_curve_tables_and_captures_go_through_the_one_reader() {
     // A file above --max-file-mb, and the message says the flag.
     let large = dir.join("large.bvh");
     std::fs::write(&large, vec![b' '; (1 << 20) + 10]).unwrap();
-    let o = toonbend(&["--max-file-mb", "1", "import-bvh", s(&large), "-o", s(&dir.join("o.json"))]);
+    let o = toonbend(&[
+        "--max-file-mb",
+        "1",
+        "import-bvh",
+        s(&large),
+        "-o",
+        s(&dir.join("o.json")),
+    ]);
     refused(&o, &["above the limit max_file_bytes", "--max-file-mb"]);
-    let o = toonbend(&["--max-file-mb", "1", "inspect", good, "--curve", &format!("table:{}", s(&large))]);
+    let o = toonbend(&[
+        "--max-file-mb",
+        "1",
+        "inspect",
+        good,
+        "--curve",
+        &format!("table:{}", s(&large)),
+    ]);
     refused(&o, &["--max-file-mb"]);
     // A FIFO no one writes to: refused at once, not read for ever.
     let fifo = dir.join("pipe");
@@ -242,8 +302,18 @@ fn item9_curve_tables_and_captures_go_through_the_one_reader() {
         return;
     }
     for args in [
-        vec!["inspect".to_string(), good.to_string(), "--curve".into(), format!("table:{}", s(&fifo))],
-        vec!["import-bvh".into(), s(&fifo).into(), "-o".into(), s(&dir.join("o.json")).into()],
+        vec![
+            "inspect".to_string(),
+            good.to_string(),
+            "--curve".into(),
+            format!("table:{}", s(&fifo)),
+        ],
+        vec![
+            "import-bvh".into(),
+            s(&fifo).into(),
+            "-o".into(),
+            s(&dir.join("o.json")).into(),
+        ],
     ] {
         let mut child = Command::new(BIN)
             .args(&args)
@@ -268,7 +338,13 @@ fn item13_sweep_with_a_thousand_b_max_values_says_so() {
     let dir = scratch("harden-item13-sweep");
     let values: Vec<String> = (0..1000).map(|i| (i % 180).to_string()).collect();
     let o = toonbend(&[
-        "sweep", "builtin:walker", "--frame", "0", "--b-max", &values.join(","), "-o",
+        "sweep",
+        "builtin:walker",
+        "--frame",
+        "0",
+        "--b-max",
+        &values.join(","),
+        "-o",
         s(&dir.join("s.png")),
     ]);
     refused(&o, &["--b-max: at most 32 values", "found 1000"]);
@@ -295,7 +371,10 @@ fn item13_an_empty_bone_name_is_refused() {
         v["bones"][0]["name"] = "".into();
         v["bones"][1]["parent"] = "".into();
     });
-    refused(&validate_text("empty-name", &text), &["bones[0].name", "a bone needs a name"]);
+    refused(
+        &validate_text("empty-name", &text),
+        &["bones[0].name", "a bone needs a name"],
+    );
 }
 
 #[test]
@@ -322,7 +401,13 @@ fn a_translate_key_with_three_numbers_says_two_are_expected() {
             serde_json::json!({"translate": [{"frame": 0, "value": [1, 2, 3]}]});
     });
     let o = validate_text("translate3", &text);
-    refused(&o, &["clips.walk.timelines.hip.translate[0].value", "expected 2 numbers [x, y]"]);
+    refused(
+        &o,
+        &[
+            "clips.walk.timelines.hip.translate[0].value",
+            "expected 2 numbers [x, y]",
+        ],
+    );
     assert!(!stderr(&o).contains("trailing characters"));
 }
 
@@ -379,21 +464,53 @@ fn adversarial_inputs_exit_2_under_a_memory_limit() {
     let cases: Vec<Vec<String>> = vec![
         vec!["validate".into(), s(&top).into()],
         vec!["inspect".into(), s(&top).into(), "--allow-file-limits".into()],
-        vec!["inspect".into(), s(&huge).into(), "--allow-file-limits".into(), "--summary".into()],
+        vec![
+            "inspect".into(),
+            s(&huge).into(),
+            "--allow-file-limits".into(),
+            "--summary".into(),
+        ],
         vec!["inspect".into(), s(&huge).into()],
-        vec!["still".into(), s(&far).into(), "--frame".into(), "1".into(), "-o".into(), o("far.png")],
+        vec![
+            "still".into(),
+            s(&far).into(),
+            "--frame".into(),
+            "1".into(),
+            "-o".into(),
+            o("far.png"),
+        ],
         vec!["import-bvh".into(), s(&ft30).into(), "-o".into(), o("a.json")],
         vec!["import-bvh".into(), s(&ft6).into(), "-o".into(), o("b.json")],
         vec!["import-bvh".into(), s(&deep).into(), "-o".into(), o("c.json")],
         vec!["import-bvh".into(), "/dev/zero".into(), "-o".into(), o("d.json")],
-        vec!["inspect".into(), s(&good).into(), "--curve".into(), "table:/dev/zero".into()],
         vec![
-            "render".into(), "builtin:walker".into(), "--out".into(), o("frames"), "--size".into(),
-            "8192x8192".into(), "--threads".into(), "64".into(), "-q".into(), "--max-memory-mb".into(), "200".into(),
+            "inspect".into(),
+            s(&good).into(),
+            "--curve".into(),
+            "table:/dev/zero".into(),
         ],
         vec![
-            "sweep".into(), "builtin:walker".into(), "--frame".into(), "0".into(), "--b-max".into(),
-            b_max.join(","), "-o".into(), o("s.png"),
+            "render".into(),
+            "builtin:walker".into(),
+            "--out".into(),
+            o("frames"),
+            "--size".into(),
+            "8192x8192".into(),
+            "--threads".into(),
+            "64".into(),
+            "-q".into(),
+            "--max-memory-mb".into(),
+            "200".into(),
+        ],
+        vec![
+            "sweep".into(),
+            "builtin:walker".into(),
+            "--frame".into(),
+            "0".into(),
+            "--b-max".into(),
+            b_max.join(","),
+            "-o".into(),
+            o("s.png"),
         ],
     ];
     let mut faults = Vec::new();
@@ -413,7 +530,14 @@ fn adversarial_inputs_exit_2_under_a_memory_limit() {
             faults.push(format!("{args:?}: exit {:?}, stderr {e}", out.status.code()));
         }
     }
-    let inputs = ["top.json", "huge.json", "far.json", "ft30.bvh", "ft6.bvh", "deep.bvh"];
+    let inputs = [
+        "top.json",
+        "huge.json",
+        "far.json",
+        "ft30.bvh",
+        "ft6.bvh",
+        "deep.bvh",
+    ];
     let left: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .filter_map(Result::ok)

@@ -147,6 +147,8 @@ fn validate_overflowed_adding_up_frames() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_toonbend"))
         .arg("validate")
         .arg(&rig)
+        // The file raises max_clips: the command line takes that only when told to.
+        .arg("--allow-file-limits")
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);

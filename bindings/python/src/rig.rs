@@ -153,7 +153,9 @@ impl PyRig {
         let options = Options::read(options)?.words().solve_options().map_err(raise)?;
         let clip = self.clip(clip)?;
         let rig = self.rig.clone();
-        let solved = py.detach(|| SolvedClip::new(rig, clip, &options)).map_err(raise)?;
+        let solved = py
+            .detach(|| SolvedClip::new(rig, clip, &options))
+            .map_err(raise)?;
         Ok(PyClipBends { solved })
     }
 
