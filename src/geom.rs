@@ -17,7 +17,7 @@ mod tube;
 
 pub use bez::{ARC_TOLERANCE, bez_path};
 pub use deform::{DeformedFrame, DeformedStroke, PreparedRig, StrokeStyle};
-pub use flatten::{ChainMap, FlatSink, flatten_mapped};
+pub use flatten::{ChainMap, FlatSink, MAX_FLAT_POINTS, flatten_mapped};
 pub use polyline::{Bounds, Polylines, distance_to_polyline, distance_to_segment};
 pub use speed_lines::{SpeedLine, SpeedLineSettings, speed_lines};
 pub use tube::{TubeScratch, signed_area2, tube_outline};

@@ -89,6 +89,10 @@ fuzz_target!(|data: &[u8]| {
     else {
         return;
     };
+    // `TOONBEND_FUZZ_SHOW=1` prints the rig, to turn an artifact into a regression test.
+    if std::env::var_os("TOONBEND_FUZZ_SHOW").is_some() {
+        eprintln!("rig: {text}\ntolerance: {tolerance}, frame: {frame}");
+    }
     // The default limits, the work budget (max_art_reach) among them, as the CLI loads with.
     let Ok(rig) = Rig::from_json_with_limits(&text, &toonbend_fuzz::limits()) else {
         return;

@@ -13,6 +13,12 @@ use crate::solve::BoneDeform;
 /// degenerate mapping cannot recurse without end.
 const MAX_DEPTH: u32 = 14;
 
+/// Most points one stroke's path flattens to: past them, segments are no longer subdivided and
+/// the rest of the path is left out. The loader's `max_art_reach` keeps art this far from its bones'
+/// scale out of every rig it loads, but a tolerance far below the art's size (asked by a
+/// caller, or a huge canvas) could still ask for billions; this bounds the work of a frame.
+pub const MAX_FLAT_POINTS: usize = 1 << 16;
+
 /// Two mapped points closer than this fraction of the tolerance are one point.
 const SAME_POINT: f32 = 1e-3;
 
@@ -140,7 +146,10 @@ pub fn flatten_mapped(
     let size = extent.width().max(extent.height()).max(1e-3) as f32;
     // A tolerance far below the path's own size would only burn time; NaN falls to the floor.
     let tolerance = tolerance.max(size * 1e-6);
-    let local_tol = f64::from(0.5 * tolerance / chain.lipschitz(max_abs_y));
+    // Never finer than 1e-5 of the path's size (under a tenth of a pixel for a path that
+    // fits a canvas of 8192 pixels): bounds the lines kurbo makes of a curve, whatever the
+    // map's stretch.
+    let local_tol = f64::from(0.5 * tolerance / chain.lipschitz(max_abs_y)).max(f64::from(size) * 1e-5);
     let mut f = Flattener {
         chain,
         tol: 0.5 * tolerance,
@@ -218,7 +227,17 @@ impl Flattener<'_, '_> {
         self.emit(self.chain.map(p));
     }
 
+    /// Whether the stroke has its [`MAX_FLAT_POINTS`] (finished runs and the open one).
+    fn full(&self) -> bool {
+        self.out.points().len() + self.out.open_len() >= MAX_FLAT_POINTS
+    }
+
     fn emit(&mut self, p: Vec2) {
+        // Past the budget the rest of the path is left out: only a path far finer than its
+        // tolerance, or far larger than its bones, gets there.
+        if self.full() {
+            return;
+        }
         self.out.push(p);
         self.arc.push(self.s);
     }
@@ -275,6 +294,10 @@ impl Flattener<'_, '_> {
     /// Emits the interior points and the end of local segment `p` (mapped `m`, its midpoint
     /// mapped `mid`), halving until the mapped curve is within the tolerance of its chords.
     fn subdivide(&mut self, k: usize, p: [Vec2; 2], m: [Vec2; 2], mid: Vec2, s: [f32; 2], depth: u32) {
+        if self.full() {
+            self.emit_at(m[1], s[1]);
+            return;
+        }
         let q1 = self.chain.map_in(k, p[0].lerp(p[1], 0.25));
         let q3 = self.chain.map_in(k, p[0].lerp(p[1], 0.75));
         let err = distance_to_segment(mid, m[0], m[1])

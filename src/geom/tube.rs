@@ -91,6 +91,11 @@ pub fn tube_outline(
     cut.push(true);
     let mut i0 = 0;
     for (i1, _) in cut.iter().enumerate().skip(1).filter(|(_, c)| **c) {
+        // A centreline cut at every vertex (a huge limb at a tiny tolerance) would give each
+        // vertex two round caps: past this many points the rest of the outline is left out.
+        if out.points().len() >= MAX_TUBE_POINTS {
+            break;
+        }
         piece(p, h, d, i0, i1, tolerance, out);
         i0 = i1;
     }
@@ -120,6 +125,9 @@ fn piece(p: &[Vec2], h: &[f32], d: &[Vec2], i0: usize, i1: usize, tolerance: f32
     cap(p[i0], -d[i0], -perp(d[i0]), h[i0], tolerance, out);
     out.end_run(true);
 }
+
+/// Most points of one outline: four times the most a centreline flattens to.
+pub const MAX_TUBE_POINTS: usize = 4 * super::flatten::MAX_FLAT_POINTS;
 
 /// The inner points of a half circle around `c` from `c + n r` through `c + forward r`.
 fn cap(c: Vec2, forward: Vec2, n: Vec2, r: f32, tolerance: f32, out: &mut Polylines) {

@@ -160,3 +160,35 @@ fn validate_overflowed_adding_up_frames() {
     );
     assert!(stdout.contains("43000 clips, 4300000000 frames"), "{stdout}");
 }
+
+/// Found by the `geometry` fuzz target: a limb over three bending bones (1, 1e6 and 36 units)
+/// whose path reaches 1e6 units, within `max_art_reach`, at the smallest tolerance; its
+/// flattening subdivided without end. Its points are bounded now.
+#[cfg(feature = "render")]
+#[test]
+fn geometry_flattening_a_huge_limb_finely_subdivided_without_bound() {
+    const RIG: &str = r##"{"bones":[{"length":1,"name":"root"},{"bend":{"front":1},"length":1000.0,"name":"b0","parent":"root","rotation":340.0,"x":0.0},{"bend":{"front":1},"length":1.0,"name":"b1","parent":"b0","rotation":1.0,"x":1000.0},{"bend":{"front":1},"length":1000000.0,"name":"b2","parent":"b1","rotation":-45.0,"x":1.0},{"bend":{"front":1},"length":36.0,"name":"b3","parent":"b2","rotation":1000000.0,"x":1000000.0}],"clips":{"c":{"frames":4,"loop":false,"timelines":{"b0":{"rotate":[{"frame":0,"value":0},{"frame":2,"value":90.0}]},"b1":{"rotate":[{"frame":0,"value":0},{"frame":2,"value":90.0}]},"b2":{"rotate":[{"frame":0,"value":0},{"frame":2,"value":-45.0}]},"b3":{"rotate":[{"frame":0,"value":0},{"frame":2,"value":340.0}]}}}},"format":"toonbend/1","fps":24,"strokes":[{"bones":["b1","b2","b3"],"fill":"#808080","ink":"#000000","ink_width":1.0,"kind":"limb","name":"s0","path":"M-1000000,1000 Q-1000000,0 36,0.5 C36,36 -1000000,1000 -0.000000000000000000000000000001,-3","width":[0.001,0.001]}]}"##;
+    let rig = Rig::from_json(RIG).expect("within every limit");
+    let clip = rig.default_clip().unwrap();
+    let bends = ClipBends::solve(&rig, clip, &SolveOptions::default());
+    for frame in 0..4 {
+        let pose = toonbend::sample(&rig, Some(clip), frame as f32);
+        let deformers = bends.deformers(&rig, &pose, frame);
+        // The tolerance the fuzzer gave (-1, taken as the smallest).
+        let drawn = toonbend::geom::PreparedRig::new(&rig).deform(&deformers, -1.0);
+        for s in drawn.strokes() {
+            let n = s.centreline.points().len();
+            assert!(
+                n <= toonbend::geom::MAX_FLAT_POINTS + 4,
+                "frame {frame}: {n} points"
+            );
+            assert!(s.body.points().iter().all(|p| p.is_finite()));
+            // The outline of each of its pieces ends within one piece's points of the bound.
+            let outline = s.body.points().len().max(s.ink_body.points().len());
+            assert!(
+                outline <= 4 * toonbend::geom::MAX_FLAT_POINTS + 4 * 1024,
+                "{outline} points"
+            );
+        }
+    }
+}
