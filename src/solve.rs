@@ -16,6 +16,7 @@ mod clip;
 mod deform;
 mod frame_rule;
 mod hose;
+mod memory;
 mod options;
 mod shape;
 mod stats;
@@ -26,6 +27,7 @@ pub use deform::{BoneDeform, deformers_into};
 pub use frame_rule::{BoneFrame, PairBlend, hinge_is_hyperextended};
 pub(crate) use frame_rule::{FrameSolver, into_motion_space};
 pub use hose::{HoseChain, apply_hose, clip_sides, hinge_side, hose_chains, next_side};
+pub use memory::SolveMemoryError;
 pub use options::{BendTuning, FlopMode, HoseOptions, SolveOptions};
 pub use shape::{
     SUPPORT_SOFTNESS, Shaping, apply_sbends, bend_torso, sbend_chains, torso_bends, turn_end_art,

@@ -7,7 +7,7 @@ use anyhow::Context as _;
 
 use toonbend::{BendKind, BendStats, BoneFrame, ClipBends};
 
-use super::common::{BendFlags, choose_clip, load_rig};
+use super::common::{BendFlags, choose_clip, load_rig, solve};
 
 /// `toonbend validate RIG`.
 #[derive(Debug, clap::Args)]
@@ -45,6 +45,10 @@ enum Format {
 
 pub fn validate(a: &ValidateArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
+    // Every other command needs a clip to draw or solve: a rig that none of them can use is
+    // not valid for this program, though the library loads it (a realtime bender keys its
+    // own poses).
+    choose_clip(&rig, None, &a.rig)?;
     let frames: u64 = rig.clips().iter().map(|c| u64::from(c.frames())).sum();
     let mut out = std::io::stdout().lock();
     writeln!(
@@ -79,7 +83,7 @@ pub fn inspect(a: &InspectArgs) -> anyhow::Result<()> {
     let rig = load_rig(&a.rig)?;
     let clip = choose_clip(&rig, a.clip.as_deref(), &a.rig)?;
     let options = a.bend.options()?;
-    let bends = ClipBends::solve(&rig, clip, &options);
+    let bends = solve(&rig, &a.rig, clip, &options)?;
     // Rows are written as they are made: a long clip of a large rig has millions.
     let mut out = BufWriter::new(std::io::stdout().lock());
     if a.summary {

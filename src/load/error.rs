@@ -120,6 +120,24 @@ pub enum Problem {
         /// The value as read.
         value: f64,
     },
+    /// A stroke on bones that bend reaches too far from them for the bend to draw it in
+    /// bounded time: the arc mapping stretches its art by the art's distance over the bones'
+    /// length, and the flattening follows that stretch.
+    #[error(
+        "the path reaches {reach} units from its bones, {ratio:.0} times the {chain} units of the bones it \
+         bends on; art on bones that bend may reach at most max_art_reach = {max} times their length \
+         (draw it on a longer bone, or on one that does not bend)"
+    )]
+    ArtReach {
+        /// The farthest coordinate of the path (and its width), in the stroke's local frame.
+        reach: f64,
+        /// The setup length of the stroke's bones.
+        chain: f64,
+        /// `reach / chain`.
+        ratio: f64,
+        /// The limit.
+        max: u32,
+    },
     /// Two bones (or strokes) share a name.
     #[error("duplicate {what} name \"{name}\" (first at {first})")]
     DuplicateName {
@@ -181,6 +199,15 @@ pub enum Problem {
         parent: String,
         /// The bone that should be its child.
         child: String,
+    },
+    /// A bone with an empty name (nothing could name it: a parent, a stroke, a timeline).
+    #[error("a bone needs a name, found \"\"")]
+    EmptyName,
+    /// A clip's bend override on a bone that has no `bend`: it would do nothing.
+    #[error("bone \"{bone}\" cannot bend (it has no \"bend\"), so a bend override on it would do nothing")]
+    OverrideNotBendable {
+        /// The bone.
+        bone: String,
     },
     /// A stroke names no bone.
     #[error("a stroke needs at least one bone")]
@@ -282,6 +309,9 @@ pub struct LimitExceeded {
     pub path: String,
     /// Whether the file's `"limits"` object may raise this limit.
     pub file_may_raise: bool,
+    /// Whether the file's `"limits"` asks for more than the hard ceiling
+    /// ([`Limits::CEILING`](crate::Limits::CEILING)) allows: `found` is what it asks for.
+    pub ceiling: bool,
 }
 
 impl LimitExceeded {
@@ -320,6 +350,17 @@ impl LimitExceeded {
 
 impl fmt::Display for LimitExceeded {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.ceiling {
+            return write!(
+                f,
+                "{}{} asks for more {} than the hard ceiling of {} that no file may raise {} past",
+                at(&self.path),
+                self.found,
+                self.what(),
+                self.max,
+                self.limit
+            );
+        }
         write!(
             f,
             "{}{} {}, above the limit {} = {}; {}",
@@ -358,6 +399,7 @@ mod tests {
             found: 11,
             path: "clips.walk.frames".into(),
             file_may_raise: true,
+            ceiling: false,
         };
         let s = e.to_string();
         assert!(
@@ -369,5 +411,13 @@ mod tests {
         assert!(e.to_string().contains("does not let a file raise"));
         e.limit = "max_file_bytes";
         assert!(e.to_string().contains("--max-file-mb"));
+        e.limit = "max_frames";
+        e.ceiling = true;
+        e.path = "limits.max_frames".into();
+        let s = e.to_string();
+        assert!(
+            s.starts_with("limits.max_frames: 11 asks for more frames than the hard ceiling of 10"),
+            "{s}"
+        );
     }
 }

@@ -37,6 +37,7 @@ mod format_doc;
 mod framing;
 #[cfg(feature = "render")]
 mod golden;
+mod harden_input;
 #[cfg(feature = "cli")]
 mod harden_output;
 mod hose;
