@@ -37,6 +37,7 @@ mod format_doc;
 mod framing;
 #[cfg(feature = "render")]
 mod golden;
+#[cfg(feature = "cli")]
 mod harden_input;
 #[cfg(feature = "cli")]
 mod harden_output;
