@@ -7,8 +7,10 @@
 
 use std::path::PathBuf;
 
+use tiny_skia::{FilterQuality, Pixmap, PixmapPaint, Transform};
+
 use toonbend::encode::{PngCompression, encode_png};
-use toonbend::figure::{SheetStyle, compose_sheet, option_sweep};
+use toonbend::figure::{SheetStyle, compose_labelled, compose_sheet, option_sweep};
 use toonbend::render::{ClipRenderer, RenderSettings};
 use toonbend::solve::{FlopMode, HoseOptions};
 use toonbend::{BendTuning, Rig, SolveOptions};
@@ -18,6 +20,60 @@ fn hose(f: impl FnOnce(&mut HoseOptions)) -> SolveOptions {
     let mut o = SolveOptions::default();
     f(&mut o.hose);
     o
+}
+
+/// The bones whose joints the close-up frames: both arms.
+const ARM_BONES: [&str; 4] = ["upper_arm_l", "forearm_l", "upper_arm_r", "forearm_r"];
+
+/// Frame `frame` drawn four times larger than a `w` x `h` cell, cut to the arms' joints (with a
+/// margin of an arm's length) and scaled back into the cell.
+fn arms_close_up(
+    rig: &Rig,
+    clip: toonbend::ClipId,
+    frame: usize,
+    options: &SolveOptions,
+    w: u32,
+    h: u32,
+) -> Result<Pixmap, Box<dyn std::error::Error>> {
+    const ZOOM: u32 = 4;
+    let settings = RenderSettings::cell(w * ZOOM, h * ZOOM);
+    let renderer = ClipRenderer::new(rig, clip, options, &settings)?;
+    let big = renderer.frame_pixmap(frame)?;
+    let (pose, _, _) = renderer.deform(frame)?;
+    let to_pixels = renderer.transform(frame);
+    let (mut lo, mut hi) = (glam::Vec2::splat(f32::MAX), glam::Vec2::splat(f32::MIN));
+    let mut reach = 0.0f32;
+    for name in ARM_BONES {
+        let id = rig.bone_id(name).ok_or_else(|| format!("no bone {name}"))?;
+        let bone = pose.bone(id);
+        for joint in [bone.start, bone.end] {
+            let mut p = tiny_skia::Point::from_xy(joint.x, joint.y);
+            to_pixels.map_point(&mut p);
+            lo = lo.min(glam::Vec2::new(p.x, p.y));
+            hi = hi.max(glam::Vec2::new(p.x, p.y));
+        }
+        reach = reach.max(bone.length() * renderer.scale());
+    }
+    // The joints' box with an arm's length around it, widened to the cell's shape.
+    let centre = (lo + hi) / 2.0;
+    let mut half = (hi - lo) / 2.0 + glam::Vec2::splat(reach);
+    let aspect = w as f32 / h as f32;
+    if half.x / half.y < aspect {
+        half.x = half.y * aspect;
+    } else {
+        half.y = half.x / aspect;
+    }
+    let fit = w as f32 / (2.0 * half.x);
+    let mut cell = Pixmap::new(w, h).ok_or("an empty cell")?;
+    let b = settings.background;
+    cell.fill(tiny_skia::Color::from_rgba8(b.r, b.g, b.b, b.a));
+    let paint = PixmapPaint {
+        quality: FilterQuality::Bicubic,
+        ..PixmapPaint::default()
+    };
+    let place = Transform::from_translate(half.x - centre.x, half.y - centre.y).post_scale(fit, fit);
+    cell.draw_pixmap(0, 0, big.as_ref(), &paint, place, None);
+    Ok(cell)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -31,17 +87,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Ok(())
     };
 
-    // The run's arm swing, elbows folded: a corner with a round joint, then one curve.
+    // The run's arm swing, elbows folded: a corner with a round joint, then one curve. The
+    // arms are small beside the whole character, so each cell is a close-up of them.
     let mut style = SheetStyle::for_width(1200);
-    style.title = Some("the run, frame 4: hose roundness".into());
-    let cells: Vec<(String, SolveOptions)> = [0.0, 0.5, 1.0]
-        .iter()
-        .map(|&r| (format!("--roundness {r}"), hose(|h| h.roundness = Some(r))))
-        .collect();
-    write(
-        "hose_roundness.png",
-        &option_sweep(&rig, clip("run")?, 4, &cells, &style)?,
-    )?;
+    style.title = Some("the run, frame 4: hose roundness (the arms, close up)".into());
+    let roundness = [0.0, 0.5, 1.0];
+    let labels: Vec<String> = roundness.iter().map(|r| format!("--roundness {r}")).collect();
+    let sheet = compose_labelled(&labels, &style, |i, w, h| {
+        let options = hose(|o| o.roundness = Some(roundness[i]));
+        arms_close_up(&rig, clip("run").expect("the run"), 4, &options, w, h).expect("a close-up renders")
+    })?;
+    write("hose_roundness.png", &sheet)?;
 
     // The wave: the keyed elbow changes sides between frames 5 and 6.
     let frames: Vec<usize> = (4..=10).collect();
