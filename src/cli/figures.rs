@@ -4,10 +4,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use toonbend::encode::{EncodeError, PngCompression, encode_png};
-use toonbend::figure::{self, CurvePlot, FigureError, SheetLayout, SheetStyle};
-use toonbend::{ClipBends, ClipId, Rig, Smoothing, SolveOptions};
+use toonbend::figure::{self, FigureError, SheetLayout, SheetStyle};
+use toonbend::{ClipId, Rig, Smoothing, SolveOptions};
 
-use super::common::{BUILTIN_WALKER, BendFlags, choose_clip, load_rig};
+use super::common::{BendFlags, choose_clip, load_rig};
 use super::fault::bad_input;
 use super::hose_flags::{HoseLength, hose_cells};
 use super::messages::Said;
@@ -94,19 +94,8 @@ pub struct SweepArgs {
     force: bool,
 }
 
-/// `toonbend demo --out DIR`.
-#[derive(Debug, clap::Args)]
-pub struct DemoArgs {
-    /// The directory to write the figures into (created if missing).
-    #[arg(long, value_name = "DIR")]
-    out: PathBuf,
-    /// Replace figures that exist.
-    #[arg(long)]
-    force: bool,
-}
-
 /// The default size of one cell of the animated comparison.
-const GIF_CELL: Size = Size {
+pub(super) const GIF_CELL: Size = Size {
     width: 256,
     height: 320,
 };
@@ -146,7 +135,7 @@ fn style_for(columns: usize, cell: Option<Size>, sweep: bool) -> anyhow::Result<
 }
 
 /// A figure error as the CLI reports it: a size that does not fit is the user's.
-fn figure_error(e: FigureError, what: &str) -> anyhow::Error {
+pub(super) fn figure_error(e: FigureError, what: &str) -> anyhow::Error {
     match e {
         FigureError::BadSize { .. } | FigureError::BadAngle(_) | FigureError::Empty(_) => {
             bad_input(format!("{what}: {e}"))
@@ -245,19 +234,19 @@ pub fn sweep(a: &SweepArgs) -> anyhow::Result<()> {
 }
 
 /// What a comparison sheet shows, beside its bends.
-struct SheetLook {
+pub(super) struct SheetLook {
     /// Frames, evenly spaced over a cycle.
-    count: usize,
+    pub(super) count: usize,
     /// Frames per row (0: all in one).
-    per_row: usize,
+    pub(super) per_row: usize,
     /// A row of the paper's exact method between the straight row and the bent one.
-    paper_row: bool,
+    pub(super) paper_row: bool,
     /// Ghosts of the straight limbs in the bent rows.
-    ghost: bool,
+    pub(super) ghost: bool,
 }
 
 /// The paper's exact method: its smoothing, the art at a limb's end carried rigidly.
-fn papers_method() -> SolveOptions {
+pub(super) fn papers_method() -> SolveOptions {
     SolveOptions {
         smoothing: Some(Smoothing::Paper),
         follow_ends: false,
@@ -275,15 +264,15 @@ fn method(options: &SolveOptions, smoothing: Smoothing) -> String {
 }
 
 /// The figures of one clip, written where asked.
-struct Jobs<'a> {
-    rig: &'a Rig,
-    clip: ClipId,
-    options: SolveOptions,
-    force: bool,
+pub(super) struct Jobs<'a> {
+    pub(super) rig: &'a Rig,
+    pub(super) clip: ClipId,
+    pub(super) options: SolveOptions,
+    pub(super) force: bool,
 }
 
 impl Jobs<'_> {
-    fn sheet(&self, path: &Path, look: &SheetLook, cell: Option<Size>) -> anyhow::Result<()> {
+    pub(super) fn sheet(&self, path: &Path, look: &SheetLook, cell: Option<Size>) -> anyhow::Result<()> {
         let n = look.count.min(self.rig.clip(self.clip).frames() as usize);
         let per_row = if look.per_row == 0 { n } else { look.per_row.min(n) };
         let mut style = style_for(per_row, cell, false)?;
@@ -309,7 +298,7 @@ impl Jobs<'_> {
         self.write_png(path, &sheet)
     }
 
-    fn gif(&self, path: &Path, cell: Size) -> anyhow::Result<()> {
+    pub(super) fn gif(&self, path: &Path, cell: Size) -> anyhow::Result<()> {
         let bytes = figure::comparison_gif(
             self.rig,
             self.clip,
@@ -322,7 +311,13 @@ impl Jobs<'_> {
         write_file(path, &bytes, self.force)
     }
 
-    fn sweep(&self, path: &Path, frame: usize, b_max: &[f32], cell: Option<Size>) -> anyhow::Result<()> {
+    pub(super) fn sweep(
+        &self,
+        path: &Path,
+        frame: usize,
+        b_max: &[f32],
+        cell: Option<Size>,
+    ) -> anyhow::Result<()> {
         let mut style = style_for(b_max.len(), cell, true)?;
         let smoothing = self.options.smoothing.unwrap_or(self.rig.global_bend().smoothing);
         style.title = Some(format!(
@@ -355,7 +350,7 @@ impl Jobs<'_> {
     }
 
     /// The bent clip as a Lottie animation at 512x512, one cycle.
-    fn lottie(&self, path: &Path) -> anyhow::Result<()> {
+    pub(super) fn lottie(&self, path: &Path) -> anyhow::Result<()> {
         let settings = toonbend::render::RenderSettings::default();
         let renderer = toonbend::render::ClipRenderer::new(self.rig, self.clip, &self.options, &settings)
             .map_err(|e| anyhow::Error::new(e).context("the Lottie walk"))?;
@@ -371,87 +366,4 @@ impl Jobs<'_> {
             .with_context(|| format!("{}: cannot encode", path.display()))?;
         write_file(path, &png, self.force)
     }
-}
-
-/// The frame of `clip` whose bends are largest in sum: where a sweep shows most.
-fn liveliest_frame(rig: &Rig, clip: ClipId) -> usize {
-    let bends = ClipBends::solve(rig, clip, &papers_method());
-    (0..bends.frames())
-        .max_by(|&a, &b| {
-            let sum = |t: usize| bends.bones().iter().map(|&k| bends.bend(t, k).abs()).sum::<f32>();
-            sum(a).total_cmp(&sum(b))
-        })
-        .unwrap_or(0)
-}
-
-/// The files `demo` writes.
-const DEMO_FILES: [&str; 6] = [
-    "walk_compare.png",
-    "walk_compare.gif",
-    "run_compare.png",
-    "bend_curves.png",
-    "bmax_sweep.png",
-    "walk_bent.lottie.json",
-];
-
-pub fn demo(a: &DemoArgs) -> anyhow::Result<()> {
-    if a.out.exists() && !a.out.is_dir() {
-        return Err(bad_input(format!(
-            "{}: exists and is not a directory",
-            a.out.display()
-        )));
-    }
-    // Every check before the first byte: the directory, then each file.
-    if a.out.is_dir() {
-        for name in DEMO_FILES {
-            check_output(&a.out.join(name), a.force)?;
-        }
-    }
-    let rig =
-        Rig::from_json(BUILTIN_WALKER).map_err(|e| anyhow::Error::new(e).context("the built-in walker"))?;
-    let clip = |name: &str| {
-        rig.clip_id(name)
-            .ok_or_else(|| anyhow::anyhow!("the built-in walker has no clip \"{name}\""))
-    };
-    let (walk, run) = (clip("walk")?, clip("run")?);
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| anyhow::Error::new(e).context(format!("{}: cannot create", a.out.display())))?;
-    let path = |name: &str| a.out.join(name);
-    let jobs = |clip| Jobs {
-        rig: &rig,
-        clip,
-        options: SolveOptions::default(),
-        force: a.force,
-    };
-    // Figure 3 as the README shows it: the straight walk, the paper's method and the default,
-    // large enough to read at a glance, with the straight limbs ghosted behind the bent ones.
-    let look = |count, per_row| SheetLook {
-        count,
-        per_row,
-        paper_row: true,
-        ghost: true,
-    };
-    let mut said = Said::default();
-    let mut wrote = |i: usize| said.line(format_args!("wrote {}", path(DEMO_FILES[i]).display()));
-    jobs(walk).sheet(&path(DEMO_FILES[0]), &look(10, 5), None)?;
-    wrote(0);
-    jobs(walk).gif(&path(DEMO_FILES[1]), GIF_CELL)?;
-    wrote(1);
-    jobs(run).sheet(&path(DEMO_FILES[2]), &look(8, 8), None)?;
-    wrote(2);
-    let curves = figure::plot_curves(&CurvePlot::default()).map_err(|e| figure_error(e, "the curves"))?;
-    let curves = encode_png(&curves, PngCompression::default()).context("encoding the curves")?;
-    write_file(&path(DEMO_FILES[3]), &curves, a.force)?;
-    wrote(3);
-    // Figure 9 recreates the paper's: its method.
-    let frame = liveliest_frame(&rig, walk);
-    let paper = Jobs {
-        options: papers_method(),
-        ..jobs(walk)
-    };
-    paper.sweep(&path(DEMO_FILES[4]), frame, &[0.0, 30.0, 60.0, 120.0], None)?;
-    wrote(4);
-    jobs(walk).lottie(&path(DEMO_FILES[5]))?;
-    wrote(5);
-    said.finish()
 }

@@ -4,6 +4,7 @@ mod bench;
 mod beyond;
 mod common;
 mod curves;
+mod demo;
 mod export;
 mod export_spine;
 mod fault;
@@ -65,7 +66,7 @@ enum Command {
     /// The paper's Figure 9: one frame at several largest bends, side by side.
     Sweep(figures::SweepArgs),
     /// Write the walk comparison and the paper's other figures from the built-in walker.
-    Demo(figures::DemoArgs),
+    Demo(demo::DemoArgs),
     /// Plot the bend interpolation curve against the direction of motion (the paper's Figure 8).
     Curves(curves::CurvesArgs),
     /// Import a BVH motion capture as a rig: projected onto a plane, limbs found by name.
@@ -101,7 +102,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Curves(a) => curves::curves(&a),
         Command::Compare(a) => figures::compare(&a),
         Command::Sweep(a) => figures::sweep(&a),
-        Command::Demo(a) => figures::demo(&a),
+        Command::Demo(a) => demo::demo(&a),
         Command::ImportBvh(a) => import_bvh::import_bvh(&a),
         Command::ImportSpine(a) => import_spine::import_spine(&a),
         Command::Render(a) => render::render(&a),
