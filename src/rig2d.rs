@@ -143,6 +143,9 @@ pub enum Overshoot {
     Clamp,
 }
 
+// The words of a hose's `overshoot` and of `--hose-overshoot`.
+crate::words::words!(Overshoot, "overshoot", { Stretch => "stretch", Clamp => "clamp" });
+
 /// The shape settings of a rubber-hose chain (see [`crate::hose`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HoseSettings {

@@ -14,16 +14,25 @@ pub const BUILTIN_WALKER: &str = include_str!("../../examples/walk_cycle/walker.
 /// The name that selects it on the command line.
 pub const BUILTIN_WALKER_NAME: &str = "builtin:walker";
 
+/// Whether `path` names the built-in walker rather than a file.
+pub fn is_builtin(path: &Path) -> bool {
+    path.as_os_str() == BUILTIN_WALKER_NAME
+}
+
+/// The bytes of the rig `path` names: the built-in walker's, or the file's through the one
+/// reader.
+pub fn rig_bytes(path: &Path) -> anyhow::Result<Vec<u8>> {
+    if is_builtin(path) {
+        Ok(BUILTIN_WALKER.as_bytes().to_vec())
+    } else {
+        input::read_file(path, "a toonbend/1 JSON file")
+    }
+}
+
 /// Reads and validates a rig; errors name the file, and each line of a list of problems
 /// starts with it.
 pub fn load_rig(path: &Path) -> anyhow::Result<Rig> {
-    let shown = path.display().to_string();
-    let bytes = if shown == BUILTIN_WALKER_NAME {
-        BUILTIN_WALKER.as_bytes().to_vec()
-    } else {
-        input::read_file(path, "a toonbend/1 JSON file")?
-    };
-    rig_from_bytes(path, &bytes)
+    rig_from_bytes(path, &rig_bytes(path)?)
 }
 
 /// A rig from the bytes of the file at `path` (already read), with the errors of

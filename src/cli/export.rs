@@ -16,8 +16,9 @@ use super::common::{choose_clip, load_rig};
 use super::fault::bad_input;
 use super::frames::ordered;
 use super::look::{LookArgs, frames_asked, progress_bar};
-use super::output::{FrameRange, PendingFile, check_out_dir, check_output, create_out_dir, write_file};
-use super::render::claim_frame_dir;
+use super::output::{
+    FrameRange, PendingFile, check_out_dir, check_output, claim_frame_dir, create_out_dir, write_file,
+};
 use toonbend::encode::frame_file_name as frame_file;
 
 /// The name of the one file `--single-file` writes.

@@ -5,6 +5,7 @@ use toonbend::rig2d::Overshoot;
 use toonbend::solve::{FlopMode, HoseOptions};
 use toonbend::{Rig, SolveOptions};
 
+use super::common::words;
 use super::fault::bad_input;
 
 /// `--hose-length`: a length, or `auto` (the sum of the bones' lengths).
@@ -29,24 +30,6 @@ impl std::str::FromStr for HoseLength {
     }
 }
 
-/// `--hose-overshoot`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum OvershootFlag {
-    /// Longer and thinner, keeping its area.
-    Stretch,
-    /// Straight at its length; the end art follows the hose's end.
-    Clamp,
-}
-
-/// `--flop`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum FlopFlag {
-    /// The side of the skeleton's middle joint.
-    Hinge,
-    /// The same, turned through straight over `--flop-frames` when it changes.
-    Auto,
-}
-
 /// The hose flags.
 #[derive(Debug, Clone, clap::Args)]
 pub struct HoseFlags {
@@ -69,12 +52,12 @@ pub struct HoseFlags {
     #[arg(long, value_name = "R", allow_negative_numbers = true)]
     pub realism: Option<f32>,
     /// What a hose does past its length: `stretch` (the default) or `clamp`.
-    #[arg(long, value_name = "MODE")]
-    pub hose_overshoot: Option<OvershootFlag>,
+    #[arg(long, value_name = "MODE", value_parser = words::<Overshoot>())]
+    pub hose_overshoot: Option<Overshoot>,
     /// The hoses' bend side: `hinge` (the skeleton's middle joint, the default) or `auto`
     /// (the same, turned through straight over `--flop-frames` frames when it changes).
-    #[arg(long, value_name = "MODE")]
-    pub flop: Option<FlopFlag>,
+    #[arg(long, value_name = "MODE", value_parser = words::<FlopMode>())]
+    pub flop: Option<FlopMode>,
     /// Frames an automatic flop takes from one side to the other (default 4).
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub flop_frames: Option<f32>,
@@ -112,14 +95,8 @@ impl HoseFlags {
             roundness: unit("--roundness", self.roundness)?,
             length,
             realism: unit("--realism", self.realism)?,
-            overshoot: self.hose_overshoot.map(|o| match o {
-                OvershootFlag::Stretch => Overshoot::Stretch,
-                OvershootFlag::Clamp => Overshoot::Clamp,
-            }),
-            flop: self.flop.map(|f| match f {
-                FlopFlag::Hinge => FlopMode::Hinge,
-                FlopFlag::Auto => FlopMode::Auto,
-            }),
+            overshoot: self.hose_overshoot,
+            flop: self.flop,
             flop_frames: self.flop_frames,
         })
     }

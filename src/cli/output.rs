@@ -238,6 +238,26 @@ pub fn lock_out_dir(dir: &Path, shared: bool) -> anyhow::Result<DirLock> {
     }
 }
 
+/// Locks the frame directory `dir` (made by now) and checks, before the first frame is
+/// drawn, that no run wrote into it since it was first checked and that every frame's name is
+/// free (or, with `--force`, a regular file). A shard (`--frames`) shares the lock with the
+/// other shards of its shot; a whole render holds it alone.
+pub fn claim_frame_dir(
+    dir: &Path,
+    shard: bool,
+    force: bool,
+    names: impl Iterator<Item = PathBuf>,
+) -> anyhow::Result<DirLock> {
+    let lock = lock_out_dir(dir, shard)?;
+    if !shard {
+        check_out_dir(dir, force)?;
+    }
+    for path in names {
+        check_output(&path, force)?;
+    }
+    Ok(lock)
+}
+
 /// A canvas size given as `WxH`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Size {

@@ -16,7 +16,7 @@ use super::fault::bad_input;
 use super::frames::{DEFAULT_MEMORY_MB, encode_frames, pool, workers, write_png_files};
 use super::look::{LookArgs, frames_asked, progress_bar};
 use super::output::{
-    FrameRange, PendingFile, check_extension, check_out_dir, check_output, create_out_dir, lock_out_dir,
+    FrameRange, PendingFile, check_extension, check_out_dir, check_output, claim_frame_dir, create_out_dir,
     write_file,
 };
 
@@ -179,26 +179,6 @@ fn check_not_a_frame(animation: &Path, out: Option<&Path>) -> anyhow::Result<()>
         )));
     }
     Ok(())
-}
-
-/// Locks the frame directory `dir` (made by now) and checks, before the first frame is
-/// drawn, that no run wrote into it since it was first checked and that every frame's name is
-/// free (or, with `--force`, a regular file). A shard (`--frames`) shares the lock with the
-/// other shards of its shot; a whole render holds it alone.
-pub fn claim_frame_dir(
-    dir: &Path,
-    shard: bool,
-    force: bool,
-    names: impl Iterator<Item = PathBuf>,
-) -> anyhow::Result<super::output::DirLock> {
-    let lock = lock_out_dir(dir, shard)?;
-    if !shard {
-        check_out_dir(dir, force)?;
-    }
-    for path in names {
-        check_output(&path, force)?;
-    }
-    Ok(lock)
 }
 
 pub fn render(a: &RenderArgs) -> anyhow::Result<()> {

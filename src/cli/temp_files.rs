@@ -33,8 +33,14 @@ fn live() -> MutexGuard<'static, Vec<PathBuf>> {
 }
 
 /// This machine's name as it goes into a temporary name (letters, digits, `.` and `_`), or
-/// `None` where the system does not tell it.
-fn host() -> Option<String> {
+/// `None` where the system does not tell it. Read once: a render makes a temporary file a
+/// frame.
+fn host() -> Option<&'static str> {
+    static HOST: std::sync::OnceLock<Option<String>> = std::sync::OnceLock::new();
+    HOST.get_or_init(read_host).as_deref()
+}
+
+fn read_host() -> Option<String> {
     let name = std::fs::read_to_string("/proc/sys/kernel/hostname").ok()?;
     let name: String = name
         .trim()
@@ -53,7 +59,7 @@ fn host() -> Option<String> {
 
 /// The start of this process's temporary names.
 fn own_prefix() -> String {
-    let host = host().unwrap_or_else(|| "unknown".to_string());
+    let host = host().unwrap_or("unknown");
     format!("{TEMP_PREFIX}{host}-{}-", std::process::id())
 }
 
@@ -79,7 +85,8 @@ fn running(pid: u32) -> Option<bool> {
 
 /// Removes the temporary files in `dir` left by runs of this machine that are gone (killed
 /// before they could clean up). Once per directory and process; files of other machines, of
-/// running processes and any name not of our form are left alone.
+/// running processes and any name not of our form are left alone. `dir` is not empty (`.`
+/// for the working directory).
 fn sweep_stale(dir: &Path) {
     {
         let mut swept = SWEPT.lock().unwrap_or_else(|e| e.into_inner());
@@ -88,11 +95,7 @@ fn sweep_stale(dir: &Path) {
         }
     }
     let Some(here) = host() else { return };
-    let Ok(entries) = std::fs::read_dir(if dir.as_os_str().is_empty() {
-        Path::new(".")
-    } else {
-        dir
-    }) else {
+    let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
     for entry in entries.flatten() {
@@ -112,12 +115,12 @@ fn sweep_stale(dir: &Path) {
 /// is never opened: another random name is tried), readable as a file made by `File::create`
 /// would be, and listed for removal on an interrupt until [`forget`] is called.
 pub fn create_in(dir: &Path) -> std::io::Result<NamedTempFile> {
-    sweep_stale(dir);
     let dir = if dir.as_os_str().is_empty() {
         Path::new(".")
     } else {
         dir
     };
+    sweep_stale(dir);
     let prefix = own_prefix();
     let mut builder = tempfile::Builder::new();
     builder

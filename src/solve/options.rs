@@ -110,6 +110,9 @@ pub enum FlopMode {
     Auto,
 }
 
+// The words of `--flop`.
+crate::words::words!(FlopMode, "flop", { Hinge => "hinge", Auto => "auto" });
+
 /// Replacements for the rig's hose settings, for every hose of a solve. `Default` keeps the
 /// rig's hoses as they are (none, for a rig without).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -9,8 +9,7 @@ use std::time::{Duration, SystemTime};
 
 use toonbend::Rig;
 
-use super::super::common::{BUILTIN_WALKER, BUILTIN_WALKER_NAME, rig_from_bytes};
-use super::super::input;
+use super::super::common::{is_builtin, rig_bytes, rig_from_bytes};
 
 /// How often the watcher looks at the rig file.
 pub const WATCH_EVERY: Duration = Duration::from_millis(250);
@@ -86,12 +85,12 @@ impl Preview {
     /// Reads the rig at `rig_path` (or the built-in walker) with its bytes and stamp, the
     /// stamp taken first: a save after it is seen by the watcher.
     pub fn read(rig_path: &Path) -> anyhow::Result<(Rig, Vec<u8>, Option<Stamp>)> {
-        if is_builtin(rig_path) {
-            let bytes = BUILTIN_WALKER.as_bytes().to_vec();
-            return Ok((rig_from_bytes(rig_path, &bytes)?, bytes, None));
-        }
-        let stamp = Stamp::of(rig_path);
-        let bytes = input::read_file(rig_path, "a toonbend/1 JSON file")?;
+        let stamp = if is_builtin(rig_path) {
+            None
+        } else {
+            Stamp::of(rig_path)
+        };
+        let bytes = rig_bytes(rig_path)?;
         Ok((rig_from_bytes(rig_path, &bytes)?, bytes, stamp))
     }
 
@@ -123,7 +122,7 @@ impl Preview {
     }
 
     fn reload(&self, stamp: Stamp) {
-        let read = input::read_file(&self.rig_path, "a toonbend/1 JSON file");
+        let read = rig_bytes(&self.rig_path);
         let result = read.and_then(|bytes| rig_from_bytes(&self.rig_path, &bytes).map(|rig| (rig, bytes)));
         let mut l = self.loaded();
         // If the file changes again after this stamp, the next look sees a new one.
@@ -169,10 +168,6 @@ impl Preview {
             })
             .expect("a thread to watch the rig file");
     }
-}
-
-fn is_builtin(path: &Path) -> bool {
-    path.as_os_str() == BUILTIN_WALKER_NAME
 }
 
 /// How many settings keep their frames: the ones moved between lately.
