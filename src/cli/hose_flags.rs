@@ -5,8 +5,8 @@ use toonbend::rig2d::Overshoot;
 use toonbend::solve::{FlopMode, HoseOptions};
 use toonbend::{Rig, SolveOptions};
 
-use super::common::words;
 use super::fault::bad_input;
+use super::words::words;
 
 /// `--hose-length`: a length, or `auto` (the sum of the bones' lengths).
 #[derive(Debug, Clone, Copy, PartialEq)]

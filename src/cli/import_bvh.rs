@@ -6,10 +6,10 @@ use std::path::PathBuf;
 use toonbend::Rig;
 use toonbend::bvh::{Bvh, ImportOptions, Plane, import};
 
-use super::common::words;
 use super::fault::bad_input;
 use super::input::{limits, own_limits, read_text};
 use super::output::{check_output, write_file};
+use super::words::words;
 
 /// `toonbend import-bvh FILE.bvh -o RIG.json`.
 #[derive(Debug, clap::Args)]

@@ -24,7 +24,7 @@ pub struct LookArgs {
     #[arg(long, value_name = "WxH", default_value = "512x512", value_parser = super::output::parse_size)]
     pub size: Size,
     /// Camera: `auto` (follow a travelling root, else fit), `fit`, or `follow`.
-    #[arg(long, value_name = "MODE", default_value = "auto", value_parser = super::common::words::<Framing>())]
+    #[arg(long, value_name = "MODE", default_value = "auto", value_parser = super::words::words::<Framing>())]
     framing: Framing,
     #[command(flatten)]
     bend: BendFlags,

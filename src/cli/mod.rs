@@ -21,6 +21,7 @@ mod output;
 mod preview;
 mod render;
 mod temp_files;
+mod words;
 
 use clap::{Parser, Subcommand};
 
